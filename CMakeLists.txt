@@ -1,0 +1,88 @@
+# TRIBO-SPH: a LAMMPS plugin package for sliding friction and friction heat with SPH.
+#
+#   cmake -S . -B build -D LAMMPS_ROOT=<prefix made by tools/build-lammps.sh>
+# or, against your own LAMMPS (2 Aug 2023 or later, built with PKG_PLUGIN):
+#   cmake -S . -B build -D LAMMPS_SOURCE_DIR=<lammps>/src [-D LAMMPS_LIBRARY=<liblammps.so>]
+cmake_minimum_required(VERSION 3.16)
+project(tribosph VERSION 0.1 LANGUAGES CXX)
+
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_BINARY_DIR)
+  message(FATAL_ERROR "In-source builds are not allowed; use a build directory")
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(LAMMPS_ROOT "" CACHE PATH "Install prefix of a LAMMPS built by tools/build-lammps.sh")
+set(LAMMPS_SOURCE_DIR "" CACHE PATH "The src directory of the host LAMMPS")
+set(LAMMPS_LIBRARY "" CACHE FILEPATH "The host's shared liblammps (needed for the tests)")
+# settings that must match the host LAMMPS
+option(BUILD_MPI "The host LAMMPS uses MPI (not the STUBS library)" ON)
+option(BUILD_OMP "The host LAMMPS was built with OpenMP" ON)
+set(LAMMPS_SIZES "smallbig" CACHE STRING "LAMMPS_SIZES of the host: smallbig, bigbig or smallsmall")
+option(ENABLE_TESTING "Build the unit tests" ON)
+
+if(LAMMPS_ROOT)
+  if(NOT LAMMPS_SOURCE_DIR)
+    set(LAMMPS_SOURCE_DIR "${LAMMPS_ROOT}/share/lammps/src" CACHE PATH "" FORCE)
+  endif()
+  if(NOT LAMMPS_LIBRARY)
+    set(LAMMPS_LIBRARY "${LAMMPS_ROOT}/lib/liblammps.so" CACHE FILEPATH "" FORCE)
+  endif()
+  set(LAMMPS_BINARY "${LAMMPS_ROOT}/bin/lmp")
+endif()
+if(NOT EXISTS "${LAMMPS_SOURCE_DIR}/lammpsplugin.h")
+  message(FATAL_ERROR "LAMMPS_SOURCE_DIR='${LAMMPS_SOURCE_DIR}' is not a LAMMPS src directory "
+                      "with lammpsplugin.h; set LAMMPS_ROOT or LAMMPS_SOURCE_DIR")
+endif()
+file(STRINGS "${LAMMPS_SOURCE_DIR}/version.h" _lmpver REGEX "LAMMPS_VERSION")
+message(STATUS "Host LAMMPS: ${_lmpver}")
+
+string(TOUPPER "${LAMMPS_SIZES}" _sizes)
+set(TRIBO_SPH_HOST_DEFINES "LAMMPS_${_sizes}")
+if(BUILD_OMP)
+  find_package(OpenMP REQUIRED COMPONENTS CXX)
+  list(APPEND TRIBO_SPH_HOST_DEFINES "LAMMPS_OMP_COMPAT=4")
+endif()
+if(BUILD_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+endif()
+
+# the host's headers, definitions and MPI; symbols resolve against the host at load time
+add_library(lammps_headers INTERFACE)
+target_include_directories(lammps_headers INTERFACE "${LAMMPS_SOURCE_DIR}")
+target_compile_definitions(lammps_headers INTERFACE ${TRIBO_SPH_HOST_DEFINES})
+if(BUILD_MPI)
+  target_link_libraries(lammps_headers INTERFACE MPI::MPI_CXX)
+else()
+  target_include_directories(lammps_headers INTERFACE "${LAMMPS_SOURCE_DIR}/STUBS")
+endif()
+if(BUILD_OMP)
+  target_link_libraries(lammps_headers INTERFACE OpenMP::OpenMP_CXX)
+endif()
+
+file(GLOB TRIBO_SPH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/TRIBO-SPH/*.cpp)
+
+function(add_tribosph_plugin target outname)
+  add_library(${target} MODULE ${TRIBO_SPH_SOURCES})
+  target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR}/src/TRIBO-SPH)
+  target_link_libraries(${target} PRIVATE lammps_headers)
+  target_compile_options(${target} PRIVATE -Wall -Wextra)
+  set_target_properties(${target} PROPERTIES PREFIX "" SUFFIX ".so" OUTPUT_NAME ${outname}
+                                             LINK_FLAGS "-rdynamic")
+endfunction()
+
+# a name ending in plugin.so, so that LAMMPS_PLUGIN_PATH auto-loading finds it
+add_tribosph_plugin(tribosphplugin tribosphplugin)
+install(TARGETS tribosphplugin LIBRARY DESTINATION lib/lammps/plugins)
+
+if(ENABLE_TESTING)
+  enable_testing()
+  # the same plugin, compiled as if for another LAMMPS version: the load must refuse it
+  add_tribosph_plugin(tribosph_wrongversion tribosph_wrongversion)
+  target_compile_definitions(tribosph_wrongversion PRIVATE "TRIBO_SPH_BUILT_FOR=\"1 Jan 2000\"")
+  add_subdirectory(unittest)
+endif()

@@ -1,0 +1,71 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   TRIBO-SPH: smoothed particle hydrodynamics for sliding friction and friction heat.
+   Distributed under the GNU General Public License version 2, like LAMMPS.
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(tribo/heat,FixTriboHeat);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_TRIBO_HEAT_H
+#define LMP_FIX_TRIBO_HEAT_H
+
+#include "fix.h"
+#include "tribo_thermal_table.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class PairTriboSPH;
+
+class FixTriboHeat : public Fix {
+ public:
+  FixTriboHeat(class LAMMPS *, int, char **);
+  ~FixTriboHeat() override;
+  int setmask() override;
+  void post_constructor() override;
+  void init() override;
+  void setup(int) override;
+  void initial_integrate(int) override;
+  void final_integrate() override;
+  void reset_dt() override;
+  double compute_vector(int) override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+  void *extract(const char *, int &) override;
+
+  double conductivity(double temp) const { return table.conductivity(temp); }
+  const TriboThermalTable &thermal_table() const { return table; }
+
+ protected:
+  TriboThermalTable table;
+  double dtv;
+  int have_prev;
+  int idtemp0;
+  std::string propid;
+  int own_temperature;    // this fix created the temperature property
+
+  struct Hold {
+    std::string group;
+    int bit;
+    double temp;
+  };
+  std::vector<Hold> holds;
+  double held_heat;          // heat put in (or taken out) to hold groups at their temperature
+  double held_rate_prev;     // held power of the last step, for the trapezoidal sum
+
+  PairTriboSPH *pair;
+
+  double held_temperature(int i) const;
+  double held_power();
+  void store_rates();
+  void check_state();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,710 @@
+/* ----------------------------------------------------------------------
+   TRIBO-SPH: smoothed particle hydrodynamics for sliding friction and friction heat.
+   Distributed under the GNU General Public License version 2, like LAMMPS.
+
+   Solid SPH of Le Van Sang et al. (eqs. 1-3): continuity, momentum with the stress tensor
+   and energy with Cleary-Monaghan heat conduction, in one fused pass over a half list.
+------------------------------------------------------------------------- */
+
+#include "pair_tribo_sph.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "fix_tribo_heat.h"
+#include "fix_tribo_sph.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "tribo_sph_kernel.h"
+#include "tribo_sph_physics.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace TriboSPH;
+
+// layout of the per-atom prep record
+enum { PA0 = 0, PH = 6, PC, PM, PK, PT, PRHO, NPREP };
+enum { COMM_STRESS = 1, COMM_HEAT = 2 };
+
+/* ---------------------------------------------------------------------- */
+
+PairTriboSPH::PairTriboSPH(LAMMPS *lmp) :
+    Pair(lmp), rho0(nullptr), bulk(nullptr), shear(nullptr), matflag(nullptr), hcut(nullptr),
+    hzero(nullptr), nmax(0), drho(nullptr), dedt(nullptr), dsdt(nullptr), lgrad(nullptr),
+    prep(nullptr), comm_mode(0), heat_on(0), fix_sph(nullptr), fix_heat(nullptr)
+{
+  restartinfo = 1;
+  single_enable = 0;    // no pair potential: the elastic energy lives in u, not in a pair sum
+  one_coeff = 0;
+  no_virial_fdotr_compute = 1;    // forces are tallied pair by pair (hybrid/overlay safe)
+
+  kcut = 3.0;
+  hmode = HFIXED;
+  eta = 1.2;
+  hgrow = 1.1;
+  visc_a = visc_b = 0.1;
+  eps = 0.01;
+  stress_flag = 1;
+  conduction_flag = 1;
+
+  comm_forward = 8;
+  comm_reverse = 11;
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairTriboSPH::~PairTriboSPH()
+{
+  if (copymode) return;
+  memory->destroy(drho);
+  memory->destroy(dedt);
+  memory->destroy(dsdt);
+  memory->destroy(lgrad);
+  memory->destroy(prep);
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(rho0);
+    memory->destroy(bulk);
+    memory->destroy(shear);
+    memory->destroy(matflag);
+    memory->destroy(hcut);
+    memory->destroy(hzero);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairTriboSPH::allocate()
+{
+  allocated = 1;
+  const int np1 = atom->ntypes + 1;
+  memory->create(setflag, np1, np1, "pair:setflag");
+  for (int i = 1; i < np1; i++)
+    for (int j = i; j < np1; j++) setflag[i][j] = 0;
+  memory->create(cutsq, np1, np1, "pair:cutsq");
+  memory->create(rho0, np1, "pair:rho0");
+  memory->create(bulk, np1, "pair:bulk");
+  memory->create(shear, np1, "pair:shear");
+  memory->create(matflag, np1, "pair:matflag");
+  memory->create(hcut, np1, "pair:hcut");
+  memory->create(hzero, np1, "pair:hzero");
+  for (int i = 0; i < np1; i++) {
+    rho0[i] = bulk[i] = shear[i] = hcut[i] = hzero[i] = 0.0;
+    matflag[i] = 0;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pair_style tribo/sph keyword value ...
+------------------------------------------------------------------------- */
+
+void PairTriboSPH::settings(int narg, char **arg)
+{
+  int iarg = 0;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "cutoff") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style tribo/sph cutoff", error);
+      kcut = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (kcut <= 0.0)
+        error->all(FLERR, "Pair style tribo/sph cutoff must be > 0 (in units of h), got {}", kcut);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "h") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style tribo/sph h", error);
+      if (strcmp(arg[iarg + 1], "fixed") == 0)
+        hmode = HFIXED;
+      else if (strcmp(arg[iarg + 1], "adaptive") == 0)
+        hmode = HADAPTIVE;
+      else
+        error->all(FLERR, "Pair style tribo/sph h must be 'fixed' or 'adaptive', got '{}'",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "eta") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style tribo/sph eta", error);
+      eta = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (eta <= 0.0) error->all(FLERR, "Pair style tribo/sph eta must be > 0, got {}", eta);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "hmax") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style tribo/sph hmax", error);
+      hgrow = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (hgrow < 1.0)
+        error->all(FLERR, "Pair style tribo/sph hmax must be >= 1 (a factor on h(rho0)), got {}",
+                   hgrow);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "viscosity") == 0) {
+      if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "pair_style tribo/sph viscosity", error);
+      visc_a = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      visc_b = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (visc_a < 0.0 || visc_b < 0.0)
+        error->all(FLERR, "Pair style tribo/sph viscosity A and B must be >= 0, got {} {}", visc_a,
+                   visc_b);
+      iarg += 3;
+    } else if (strcmp(arg[iarg], "eps") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style tribo/sph eps", error);
+      eps = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (eps <= 0.0) error->all(FLERR, "Pair style tribo/sph eps must be > 0, got {}", eps);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "stress") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style tribo/sph stress", error);
+      if (strcmp(arg[iarg + 1], "elastic") == 0)
+        stress_flag = 1;
+      else if (strcmp(arg[iarg + 1], "none") == 0)
+        stress_flag = 0;
+      else
+        error->all(FLERR, "Pair style tribo/sph stress must be 'elastic' or 'none', got '{}'",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "conduction") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style tribo/sph conduction", error);
+      conduction_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else
+      error->all(FLERR, "Unknown pair style tribo/sph keyword '{}'", arg[iarg]);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I I rho0 K G   (material of type I)
+   pair_coeff I J            (I != J: unlike types interact, each with its own material)
+------------------------------------------------------------------------- */
+
+void PairTriboSPH::coeff(int narg, char **arg)
+{
+  if (narg != 2 && narg != 5)
+    error->all(FLERR, "Pair coeff tribo/sph takes 'I J rho0 K G' or, for unlike types, 'I J'; "
+                      "got {} arguments", narg);
+  if (!allocated) allocate();
+
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+
+  double rho0_one = 0.0, bulk_one = 0.0, shear_one = 0.0;
+  if (narg == 5) {
+    rho0_one = utils::numeric(FLERR, arg[2], false, lmp);
+    bulk_one = utils::numeric(FLERR, arg[3], false, lmp);
+    shear_one = utils::numeric(FLERR, arg[4], false, lmp);
+    if (rho0_one <= 0.0)
+      error->all(FLERR, "Pair coeff tribo/sph reference density rho0 must be > 0, got {}", rho0_one);
+    if (bulk_one <= 0.0)
+      error->all(FLERR, "Pair coeff tribo/sph bulk modulus K must be > 0, got {}", bulk_one);
+    if (shear_one < 0.0)
+      error->all(FLERR, "Pair coeff tribo/sph shear modulus G must be >= 0, got {}", shear_one);
+  }
+
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++) {
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      if (i == j) {
+        if (narg != 5)
+          error->all(FLERR, "Pair coeff tribo/sph {} {} needs the material: rho0 K G", i, j);
+        rho0[i] = rho0_one;
+        bulk[i] = bulk_one;
+        shear[i] = shear_one;
+        matflag[i] = 1;
+      } else if (narg == 5 && ilo == ihi && jlo == jhi) {
+        error->all(FLERR, "Pair coeff tribo/sph {} {}: a material belongs to one type; give it "
+                          "with 'pair_coeff I I rho0 K G' and use 'pair_coeff I J' for unlike types",
+                   i, j);
+      }
+      setflag[i][j] = 1;
+      count++;
+    }
+  }
+  if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients (tribo/sph)");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairTriboSPH::init_style()
+{
+  auto sphfixes = modify->get_fix_by_style("^tribo/sph$");
+  if (sphfixes.size() != 1)
+    error->all(FLERR, "Pair style tribo/sph needs exactly one fix tribo/sph (found {})",
+               sphfixes.size());
+  fix_sph = dynamic_cast<FixTriboSPH *>(sphfixes[0]);
+
+  auto heatfixes = modify->get_fix_by_style("^tribo/heat$");
+  fix_heat = heatfixes.empty() ? nullptr : dynamic_cast<FixTriboHeat *>(heatfixes[0]);
+  heat_on = (conduction_flag && fix_heat) ? 1 : 0;
+
+  if (!comm->ghost_velocity)
+    error->all(FLERR, "Pair style tribo/sph needs the velocities of ghost atoms: use "
+                      "'comm_modify vel yes'");
+  if (atom->rmass_flag == 0 && atom->mass == nullptr)
+    error->all(FLERR, "Pair style tribo/sph needs per-type or per-atom masses");
+
+  // h at the reference density and the largest h allowed, per type; with per-atom masses
+  // the heaviest atom of a type sets them
+  const int ntypes = atom->ntypes;
+  std::vector<double> mloc(ntypes + 1, 0.0), mmax(ntypes + 1, 0.0);
+  if (atom->rmass_flag) {
+    for (int i = 0; i < atom->nlocal; i++)
+      mloc[atom->type[i]] = MAX(mloc[atom->type[i]], atom->rmass[i]);
+    MPI_Allreduce(mloc.data(), mmax.data(), ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
+  } else {
+    for (int t = 1; t <= ntypes; t++) mmax[t] = atom->mass[t];
+  }
+  for (int t = 1; t <= ntypes; t++) {
+    if (!matflag[t]) continue;
+    hzero[t] = (mmax[t] > 0.0) ? smoothing_length(mmax[t], rho0[t], eta) : 0.0;
+    hcut[t] = hzero[t] * ((hmode == HADAPTIVE) ? hgrow : 1.0);
+  }
+
+  neighbor->add_request(this);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairTriboSPH::init_one(int i, int j)
+{
+  if (!matflag[i] || !matflag[j])
+    error->all(FLERR, "Pair style tribo/sph: type {} has no material; set it with 'pair_coeff {} "
+                      "{} rho0 K G'", matflag[i] ? j : i, matflag[i] ? j : i, matflag[i] ? j : i);
+  return kcut * 0.5 * (hcut[i] + hcut[j]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairTriboSPH::sound_speed_of(int type, double rho) const
+{
+  return sound_speed(rho, bulk[type], stress_flag ? shear[type] : 0.0);
+}
+
+/* ----------------------------------------------------------------------
+   smoothing length of local or ghost atom i (current density in adaptive mode)
+------------------------------------------------------------------------- */
+
+double PairTriboSPH::smoothing_length_of(int i) const
+{
+  const int itype = atom->type[i];
+  const double mass = atom->rmass_flag ? atom->rmass[i] : atom->mass[itype];
+  const double rho = (hmode == HADAPTIVE) ? fix_sph->density()[i] : rho0[itype];
+  return smoothing_length(mass, rho, eta);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairTriboSPH::grow_scratch()
+{
+  if (atom->nmax <= nmax) return;
+  nmax = atom->nmax;
+  memory->destroy(drho);
+  memory->destroy(dedt);
+  memory->destroy(dsdt);
+  memory->destroy(lgrad);
+  memory->destroy(prep);
+  memory->create(drho, nmax, "tribo/sph:drho");
+  memory->create(dedt, nmax, "tribo/sph:dedt");
+  memory->create(prep, nmax, NPREP, "tribo/sph:prep");
+  if (stress_flag) {
+    memory->create(dsdt, nmax, 6, "tribo/sph:dsdt");
+    memory->create(lgrad, nmax, 9, "tribo/sph:lgrad");
+  }
+}
+
+/* ----------------------------------------------------------------------
+   quantities derived from the communicated state, for owned and ghost atoms alike
+------------------------------------------------------------------------- */
+
+void PairTriboSPH::prepare_atoms(int nall)
+{
+  const int *type = atom->type;
+  const double *rmass = atom->rmass;
+  const double *mass = atom->mass;
+  const double *rho = fix_sph->density();
+  double **s = fix_sph->deviatoric_stress();
+  const double *temp = atom->temperature;
+
+  for (int i = 0; i < nall; i++) {
+    const int itype = type[i];
+    double *pi = prep[i];
+    if (!matflag[itype]) continue;
+    const double rhoi = rho[i];
+    const double mi = rmass ? rmass[i] : mass[itype];
+    const double p = pressure_linear(rhoi, rho0[itype], bulk[itype]);
+    const double inv2 = 1.0 / (rhoi * rhoi);
+    if (stress_flag) {
+      pi[PA0 + 0] = (s[i][0] - p) * inv2;
+      pi[PA0 + 1] = (s[i][1] - p) * inv2;
+      pi[PA0 + 2] = (s[i][2] - p) * inv2;
+      pi[PA0 + 3] = s[i][3] * inv2;
+      pi[PA0 + 4] = s[i][4] * inv2;
+      pi[PA0 + 5] = s[i][5] * inv2;
+    } else {
+      pi[PA0 + 0] = pi[PA0 + 1] = pi[PA0 + 2] = -p * inv2;
+      pi[PA0 + 3] = pi[PA0 + 4] = pi[PA0 + 5] = 0.0;
+    }
+    pi[PH] = smoothing_length(mi, (hmode == HADAPTIVE) ? rhoi : rho0[itype], eta);
+    pi[PC] = sound_speed_of(itype, rhoi);
+    pi[PM] = mi;
+    pi[PRHO] = rhoi;
+    if (heat_on) {
+      pi[PT] = temp[i];
+      pi[PK] = fix_heat->conductivity(temp[i]);
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairTriboSPH::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  grow_scratch();
+
+  comm_mode = (stress_flag ? COMM_STRESS : 0) | (heat_on ? COMM_HEAT : 0);
+  comm->forward_comm(this);
+
+  const int nall = atom->nlocal + atom->nghost;
+  const int nzero = force->newton_pair ? nall : atom->nlocal;
+  prepare_atoms(nall);
+  for (int i = 0; i < nzero; i++) drho[i] = dedt[i] = 0.0;
+  if (stress_flag)
+    for (int i = 0; i < nzero; i++)
+      for (int k = 0; k < 9; k++) lgrad[i][k] = 0.0;
+
+  // the switched-off physics costs nothing: one instantiation per combination
+  const int key = (evflag ? 8 : 0) | (stress_flag ? 4 : 0) | (heat_on ? 2 : 0) |
+      (force->newton_pair ? 1 : 0);
+  switch (key) {
+    case 0: eval<0, 0, 0, 0>(); break;
+    case 1: eval<0, 0, 0, 1>(); break;
+    case 2: eval<0, 0, 1, 0>(); break;
+    case 3: eval<0, 0, 1, 1>(); break;
+    case 4: eval<0, 1, 0, 0>(); break;
+    case 5: eval<0, 1, 0, 1>(); break;
+    case 6: eval<0, 1, 1, 0>(); break;
+    case 7: eval<0, 1, 1, 1>(); break;
+    case 8: eval<1, 0, 0, 0>(); break;
+    case 9: eval<1, 0, 0, 1>(); break;
+    case 10: eval<1, 0, 1, 0>(); break;
+    case 11: eval<1, 0, 1, 1>(); break;
+    case 12: eval<1, 1, 0, 0>(); break;
+    case 13: eval<1, 1, 0, 1>(); break;
+    case 14: eval<1, 1, 1, 0>(); break;
+    default: eval<1, 1, 1, 1>(); break;
+  }
+
+  if (force->newton_pair) comm->reverse_comm(this);
+
+  if (stress_flag) {
+    double **s = fix_sph->deviatoric_stress();
+    const int *type = atom->type;
+    for (int i = 0; i < atom->nlocal; i++) {
+      if (matflag[type[i]])
+        jaumann_rate(s[i], lgrad[i], shear[type[i]], dsdt[i]);
+      else
+        for (int k = 0; k < 6; k++) dsdt[i][k] = 0.0;
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the one neighbour pass: force, d rho/dt, du/dt and L, for eqs. (1)-(3)
+------------------------------------------------------------------------- */
+
+template <int EVFLAG, int STRESS, int HEAT, int NEWTON> void PairTriboSPH::eval()
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  const int nlocal = atom->nlocal;
+  const double kcutsq = kcut * kcut;
+
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const double *pi = prep[i];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    const double vxi = v[i][0], vyi = v[i][1], vzi = v[i][2];
+    const double hi = pi[PH], ci = pi[PC], mi = pi[PM], rhoi = pi[PRHO];
+    double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, dei = 0.0;
+    double li[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double *pj = prep[j];
+      const double dx[3] = {xi - x[j][0], yi - x[j][1], zi - x[j][2]};
+      const double rsq = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+      const double hij = 0.5 * (hi + pj[PH]);
+      if (rsq >= kcutsq * hij * hij) continue;
+
+      const double fk = kernel_f(rsq, hij);    // grad_i W_ij = fk * dx
+      const double dv[3] = {vxi - v[j][0], vyi - v[j][1], vzi - v[j][2]};
+      const double vdotr = dv[0] * dx[0] + dv[1] * dx[1] + dv[2] * dx[2];
+      const double mj = pj[PM], rhoj = pj[PRHO];
+      const double piij =
+          monaghan_pi(vdotr, rsq, hij, 0.5 * (ci + pj[PC]), 0.5 * (rhoi + rhoj), visc_a, visc_b, eps);
+
+      // T_ij . grad_i W with T_ij = A_i + A_j - Pi_ij I
+      double asum[6];
+      for (int k = 0; k < 6; k++) asum[k] = pi[PA0 + k] + pj[PA0 + k];
+      asum[0] -= piij;
+      asum[1] -= piij;
+      asum[2] -= piij;
+      double tg[3];
+      sym_times(asum, dx, tg);
+      tg[0] *= fk;
+      tg[1] *= fk;
+      tg[2] *= fk;
+
+      const double mm = mi * mj;
+      const double fx = mm * tg[0], fy = mm * tg[1], fz = mm * tg[2];
+      fxi += fx;
+      fyi += fy;
+      fzi += fz;
+
+      const double frho = fk * vdotr;
+      const double work = -0.5 * (dv[0] * tg[0] + dv[1] * tg[1] + dv[2] * tg[2]);
+      drhoi += mj * frho;
+      dei += mj * work;
+
+      double dej = mi * work;
+      if (HEAT) {
+        const double q = conduction_rate(pair_conductivity(pi[PK], pj[PK]), pi[PT] - pj[PT], fk,
+                                         rsq, hij, rhoi, rhoj, eps);
+        dei += mj * q;
+        dej -= mi * q;
+      }
+
+      double outer[9];
+      if (STRESS) {
+        for (int a = 0; a < 3; a++)
+          for (int b = 0; b < 3; b++) outer[3 * a + b] = fk * dv[a] * dx[b];
+        const double vj = mj / rhoj;
+        for (int k = 0; k < 9; k++) li[k] -= vj * outer[k];
+      }
+
+      if (NEWTON || j < nlocal) {
+        f[j][0] -= fx;
+        f[j][1] -= fy;
+        f[j][2] -= fz;
+        drho[j] += mi * frho;
+        dedt[j] += dej;
+        if (STRESS) {
+          const double vi = mi / rhoi;
+          double *lj = lgrad[j];
+          for (int k = 0; k < 9; k++) lj[k] -= vi * outer[k];
+        }
+      }
+
+      if (EVFLAG) ev_tally_xyz(i, j, nlocal, NEWTON, 0.0, 0.0, fx, fy, fz, dx[0], dx[1], dx[2]);
+    }
+
+    f[i][0] += fxi;
+    f[i][1] += fyi;
+    f[i][2] += fzi;
+    drho[i] += drhoi;
+    dedt[i] += dei;
+    if (STRESS)
+      for (int k = 0; k < 9; k++) lgrad[i][k] += li[k];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+int PairTriboSPH::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
+                                    int * /*pbc*/)
+{
+  const double *rho = fix_sph->density();
+  double **s = fix_sph->deviatoric_stress();
+  const double *temp = atom->temperature;
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    const int j = list[k];
+    buf[m++] = rho[j];
+    if (comm_mode & COMM_STRESS)
+      for (int c = 0; c < 6; c++) buf[m++] = s[j][c];
+    if (comm_mode & COMM_HEAT) buf[m++] = temp[j];
+  }
+  return m;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairTriboSPH::unpack_forward_comm(int n, int first, double *buf)
+{
+  double *rho = fix_sph->density();
+  double **s = fix_sph->deviatoric_stress();
+  double *temp = atom->temperature;
+  int m = 0;
+  const int last = first + n;
+  for (int i = first; i < last; i++) {
+    rho[i] = buf[m++];
+    if (comm_mode & COMM_STRESS)
+      for (int c = 0; c < 6; c++) s[i][c] = buf[m++];
+    if (comm_mode & COMM_HEAT) temp[i] = buf[m++];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+int PairTriboSPH::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  const int last = first + n;
+  for (int i = first; i < last; i++) {
+    buf[m++] = drho[i];
+    buf[m++] = dedt[i];
+    if (comm_mode & COMM_STRESS)
+      for (int k = 0; k < 9; k++) buf[m++] = lgrad[i][k];
+  }
+  return m;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairTriboSPH::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    const int j = list[k];
+    drho[j] += buf[m++];
+    dedt[j] += buf[m++];
+    if (comm_mode & COMM_STRESS)
+      for (int c = 0; c < 9; c++) lgrad[j][c] += buf[m++];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairTriboSPH::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+  for (int i = 1; i <= atom->ntypes; i++) {
+    fwrite(&matflag[i], sizeof(int), 1, fp);
+    if (matflag[i]) {
+      fwrite(&rho0[i], sizeof(double), 1, fp);
+      fwrite(&bulk[i], sizeof(double), 1, fp);
+      fwrite(&shear[i], sizeof(double), 1, fp);
+    }
+    for (int j = i; j <= atom->ntypes; j++) fwrite(&setflag[i][j], sizeof(int), 1, fp);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairTriboSPH::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  allocate();
+  const int me = comm->me;
+  for (int i = 1; i <= atom->ntypes; i++) {
+    if (me == 0) utils::sfread(FLERR, &matflag[i], sizeof(int), 1, fp, nullptr, error);
+    MPI_Bcast(&matflag[i], 1, MPI_INT, 0, world);
+    if (matflag[i]) {
+      if (me == 0) {
+        utils::sfread(FLERR, &rho0[i], sizeof(double), 1, fp, nullptr, error);
+        utils::sfread(FLERR, &bulk[i], sizeof(double), 1, fp, nullptr, error);
+        utils::sfread(FLERR, &shear[i], sizeof(double), 1, fp, nullptr, error);
+      }
+      MPI_Bcast(&rho0[i], 1, MPI_DOUBLE, 0, world);
+      MPI_Bcast(&bulk[i], 1, MPI_DOUBLE, 0, world);
+      MPI_Bcast(&shear[i], 1, MPI_DOUBLE, 0, world);
+    }
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairTriboSPH::write_restart_settings(FILE *fp)
+{
+  fwrite(&kcut, sizeof(double), 1, fp);
+  fwrite(&hmode, sizeof(int), 1, fp);
+  fwrite(&eta, sizeof(double), 1, fp);
+  fwrite(&hgrow, sizeof(double), 1, fp);
+  fwrite(&visc_a, sizeof(double), 1, fp);
+  fwrite(&visc_b, sizeof(double), 1, fp);
+  fwrite(&eps, sizeof(double), 1, fp);
+  fwrite(&stress_flag, sizeof(int), 1, fp);
+  fwrite(&conduction_flag, sizeof(int), 1, fp);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairTriboSPH::read_restart_settings(FILE *fp)
+{
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &kcut, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &hmode, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &eta, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &hgrow, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &visc_a, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &visc_b, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &eps, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &stress_flag, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &conduction_flag, sizeof(int), 1, fp, nullptr, error);
+  }
+  MPI_Bcast(&kcut, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&hmode, 1, MPI_INT, 0, world);
+  MPI_Bcast(&eta, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&hgrow, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&visc_a, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&visc_b, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&eps, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&stress_flag, 1, MPI_INT, 0, world);
+  MPI_Bcast(&conduction_flag, 1, MPI_INT, 0, world);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairTriboSPH::write_data(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    if (matflag[i]) fprintf(fp, "%d %.15g %.15g %.15g\n", i, rho0[i], bulk[i], shear[i]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairTriboSPH::write_data_all(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (!setflag[i][j] && i != j) continue;
+      if (i == j)
+        fprintf(fp, "%d %d %.15g %.15g %.15g\n", i, j, rho0[i], bulk[i], shear[i]);
+      else
+        fprintf(fp, "%d %d\n", i, j);
+    }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void *PairTriboSPH::extract(const char *name, int &dim)
+{
+  dim = 1;
+  if (strcmp(name, "rho0") == 0) return (void *) rho0;
+  if (strcmp(name, "bulk") == 0) return (void *) bulk;
+  if (strcmp(name, "shear") == 0) return (void *) shear;
+  if (strcmp(name, "hcut") == 0) return (void *) hcut;
+  dim = 0;
+  if (strcmp(name, "kcut") == 0) return (void *) &kcut;
+  if (strcmp(name, "eta") == 0) return (void *) &eta;
+  return nullptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairTriboSPH::memory_usage()
+{
+  double bytes = Pair::memory_usage();
+  bytes += (double) nmax * (2 + NPREP) * sizeof(double);
+  if (stress_flag) bytes += (double) nmax * 15 * sizeof(double);
+  return bytes;
+}

@@ -1,0 +1,98 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   TRIBO-SPH: smoothed particle hydrodynamics for sliding friction and friction heat.
+   Distributed under the GNU General Public License version 2, like LAMMPS.
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(tribo/sph,PairTriboSPH);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_TRIBO_SPH_H
+#define LMP_PAIR_TRIBO_SPH_H
+
+#include "pair.h"
+
+namespace LAMMPS_NS {
+
+class FixTriboSPH;
+class FixTriboHeat;
+
+class PairTriboSPH : public Pair {
+ public:
+  PairTriboSPH(class LAMMPS *);
+  ~PairTriboSPH() override;
+
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  void write_data(FILE *) override;
+  void write_data_all(FILE *) override;
+  void *extract(const char *, int &) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+  double memory_usage() override;
+
+  // rates of the last force evaluation, per local atom (read by fix tribo/sph and tribo/heat)
+  double *drho_rate() const { return drho; }
+  double *energy_rate() const { return dedt; }
+  double **stress_rate() const { return dsdt; }
+  bool stress_on() const { return stress_flag != 0; }
+
+  // material of an atom's type, for the fixes' CFL estimate and state checks
+  double sound_speed_of(int type, double rho) const;
+  double smoothing_length_of(int i) const;
+  double hlimit(int type) const { return hcut[type]; }
+  double reference_density(int type) const { return rho0[type]; }
+  bool has_material(int type) const { return matflag[type] != 0; }
+
+  enum { HFIXED, HADAPTIVE };
+
+ protected:
+  // pair-style settings
+  double kcut;                  // kernel cutoff in units of h_ij
+  int hmode;                    // fixed or adaptive smoothing length
+  double eta;                   // h = eta (m/rho)^{1/3}
+  double hgrow;                 // adaptive h may grow to hgrow * h(rho0) before the cutoff is hit
+  double visc_a, visc_b, eps;    // Monaghan viscosity and the r^2 regulariser
+  int stress_flag;              // deviatoric stress on/off
+  int conduction_flag;          // conduction wanted (active only with fix tribo/heat)
+
+  // per-type material: reference density, bulk and shear modulus
+  double *rho0, *bulk, *shear;
+  int *matflag;
+  double *hcut;    // largest h an atom of the type may have (sets the neighbour cutoff)
+  double *hzero;    // h at the reference density for per-type mass (fixed mode)
+
+  // per-atom scratch, sized nmax
+  int nmax;
+  double *drho, *dedt;
+  double **dsdt;    // deviatoric stress rate (6)
+  double **lgrad;    // velocity gradient L (9)
+  double **prep;    // per atom: A = sigma/rho^2 (6), h, c, mass, kappa, T, 1/rho
+
+  int comm_mode;    // what forward/reverse comm carries now (bit 1: stress, bit 2: heat)
+  int heat_on;      // conduction active in this run
+
+  FixTriboSPH *fix_sph;
+  FixTriboHeat *fix_heat;
+
+  void allocate();
+  void grow_scratch();
+  void prepare_atoms(int);
+  template <int EVFLAG, int STRESS, int HEAT, int NEWTON> void eval();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

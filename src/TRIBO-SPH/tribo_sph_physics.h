@@ -1,0 +1,93 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   TRIBO-SPH: smoothed particle hydrodynamics for sliding friction and friction heat.
+   Distributed under the GNU General Public License version 2, like LAMMPS.
+------------------------------------------------------------------------- */
+
+// The local physics of the solid, one small stateless function each: equation of state,
+// sound speed, smoothing length, Monaghan viscosity, Cleary-Monaghan conduction and the
+// Hooke/Jaumann stress rate.  Symmetric tensors are stored as 6 values in LAMMPS's virial
+// order xx, yy, zz, xy, xz, yz; a full 3x3 tensor as 9 values row-major (L[a][b] = dv_a/dx_b).
+
+#ifndef LMP_TRIBO_SPH_PHYSICS_H
+#define LMP_TRIBO_SPH_PHYSICS_H
+
+#include <cmath>
+
+namespace TriboSPH {
+
+// linear equation of state p = K (rho/rho0 - 1)
+inline double pressure_linear(double rho, double rho0, double bulk)
+{
+  return bulk * (rho / rho0 - 1.0);
+}
+
+// longitudinal sound speed sqrt((K + 4G/3)/rho)
+inline double sound_speed(double rho, double bulk, double shear)
+{
+  return std::sqrt((bulk + shear * (4.0 / 3.0)) / rho);
+}
+
+// h = eta (m/rho)^{1/3}
+inline double smoothing_length(double mass, double rho, double eta)
+{
+  return eta * std::cbrt(mass / rho);
+}
+
+// Monaghan's artificial viscosity Pi_ij for an approaching pair (vdotr < 0), else 0.
+// phi = h v_ij.r_ij / (r^2 + eps h^2);  Pi = (-A c phi + B phi^2) / rho_ij.
+inline double monaghan_pi(double vdotr, double rsq, double h, double c, double rho, double a,
+                          double b, double eps)
+{
+  if (vdotr >= 0.0) return 0.0;
+  const double phi = h * vdotr / (rsq + eps * h * h);
+  return (-a * c * phi + b * phi * phi) / rho;
+}
+
+// Harmonic-mean conductivity of a pair, 4 k_i k_j / (k_i + k_j)  (= 2 k for equal k).
+inline double pair_conductivity(double ki, double kj)
+{
+  const double sum = ki + kj;
+  return (sum > 0.0) ? 4.0 * ki * kj / sum : 0.0;
+}
+
+// Cleary-Monaghan conduction: du_i/dt contribution per unit m_j,
+//   (1/(rho_i rho_j)) kk (T_i - T_j) (r.grad_i W) / (r^2 + eps h^2),  with r.grad_i W = F r^2.
+inline double conduction_rate(double kk, double dT, double f, double rsq, double h,
+                              double rhoi, double rhoj, double eps)
+{
+  return kk * dT * f * rsq / ((rsq + eps * h * h) * rhoi * rhoj);
+}
+
+// Deviatoric stress rate by Hooke's law with the Jaumann rate:
+//   dS/dt = 2 G (D - tr(D)/3 I) + Omega S + S Omega^T,  D = (L + L^T)/2, Omega = (L - L^T)/2.
+inline void jaumann_rate(const double *s, const double *l, double shear, double *ds)
+{
+  // Omega (antisymmetric): w01 = Omega_xy, w02 = Omega_xz, w12 = Omega_yz
+  const double w01 = 0.5 * (l[1] - l[3]);
+  const double w02 = 0.5 * (l[2] - l[6]);
+  const double w12 = 0.5 * (l[5] - l[7]);
+  const double trace3 = (l[0] + l[4] + l[8]) / 3.0;
+  const double dxx = l[0] - trace3, dyy = l[4] - trace3, dzz = l[8] - trace3;
+  const double dxy = 0.5 * (l[1] + l[3]), dxz = 0.5 * (l[2] + l[6]), dyz = 0.5 * (l[5] + l[7]);
+  const double sxx = s[0], syy = s[1], szz = s[2], sxy = s[3], sxz = s[4], syz = s[5];
+
+  // (Omega S + S Omega^T) = Omega S - S Omega, symmetric; components written out
+  ds[0] = 2.0 * shear * dxx + 2.0 * (w01 * sxy + w02 * sxz);
+  ds[1] = 2.0 * shear * dyy + 2.0 * (-w01 * sxy + w12 * syz);
+  ds[2] = 2.0 * shear * dzz + 2.0 * (-w02 * sxz - w12 * syz);
+  ds[3] = 2.0 * shear * dxy + w01 * (syy - sxx) + w02 * syz + w12 * sxz;
+  ds[4] = 2.0 * shear * dxz + w02 * (szz - sxx) + w01 * syz - w12 * sxy;
+  ds[5] = 2.0 * shear * dyz + w12 * (szz - syy) - w01 * sxz - w02 * sxy;
+}
+
+// y = M x for a symmetric tensor M (6 values)
+inline void sym_times(const double *m, const double *x, double *y)
+{
+  y[0] = m[0] * x[0] + m[3] * x[1] + m[4] * x[2];
+  y[1] = m[3] * x[0] + m[1] * x[1] + m[5] * x[2];
+  y[2] = m[4] * x[0] + m[5] * x[1] + m[2] * x[2];
+}
+
+}    // namespace TriboSPH
+
+#endif

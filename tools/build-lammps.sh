@@ -1,0 +1,107 @@
+#!/usr/bin/env bash
+# Build a stock LAMMPS with the PLUGIN package from Debian's source package and install it
+# into a cache outside the repository.  Prints the install prefix on its last line.
+#
+#   tools/build-lammps.sh [stable|unstable]
+#
+# stable   : LAMMPS 4 Feb 2025, Debian 13 (trixie) source package 20250204+dfsg.1-2 (default)
+# unstable : LAMMPS 4 Jul 2026, Debian unstable (sid) source package 20260704+dfsg-2
+#
+# The cache lives in ${TRIBO_SPH_CACHE:-$HOME/.cache/tribo-sph}/lammps-<version>-<options hash>;
+# a build is published there only after `make install` succeeded, so a failed build never
+# leaves a directory that looks complete.
+set -euo pipefail
+
+flavour=${1:-stable}
+case "$flavour" in
+  stable)   suite=trixie; pkgver=20250204+dfsg.1-2; lmpdate="4 Feb 2025" ;;
+  unstable) suite=sid;    pkgver=20260704+dfsg-2;   lmpdate="4 Jul 2026" ;;
+  *) echo "build-lammps: unknown flavour '$flavour' (use stable or unstable)" >&2; exit 2 ;;
+esac
+upver=${pkgver%-*}
+
+cache=${TRIBO_SPH_CACHE:-$HOME/.cache/tribo-sph}
+jobs=${TRIBO_SPH_JOBS:-$(nproc)}
+libdir=/usr/lib/$(gcc -print-multiarch)
+
+# Everything that changes the binary goes into the options list and so into the cache key.
+opts=(
+  -D CMAKE_BUILD_TYPE=Release
+  -D BUILD_SHARED_LIBS=on -D BUILD_MPI=on -D BUILD_OMP=on -D LAMMPS_SIZES=smallbig
+  -D PKG_PLUGIN=on -D PKG_OPENMP=on
+  -D PKG_MACHDYN=on -D DOWNLOAD_EIGEN3=no
+  -D PKG_SPH=on -D PKG_RHEO=on -D PKG_BPM=on
+  -D PKG_EXTRA-PAIR=on -D PKG_EXTRA-FIX=on -D PKG_GRANULAR=on
+  -D "LAPACK_LIBRARIES=$libdir/liblapack.so;$libdir/libblas.so"
+  -D "BLAS_LIBRARIES=$libdir/libblas.so"
+  -D "CMAKE_SHARED_LINKER_FLAGS=-Wl,--no-as-needed -llapack -lblas"
+  -D "CMAKE_EXE_LINKER_FLAGS=-Wl,--no-as-needed -llapack -lblas"
+  -D LAMMPS_INSTALL_RPATH=on -D CMAKE_INSTALL_LIBDIR=lib
+)
+key=$(printf '%s\n' "$pkgver" "${opts[@]}" "$(gcc -dumpversion)" | sha256sum | cut -c1-12)
+prefix=$cache/lammps-$upver-$key
+
+if [ -f "$prefix/.complete" ]; then
+  echo "build-lammps: using cached LAMMPS $lmpdate in $prefix" >&2
+  echo "$prefix"
+  exit 0
+fi
+
+for tool in cmake ninja mpicxx gcc xz; do
+  command -v $tool >/dev/null || { echo "build-lammps: '$tool' is missing; run tools/setup.sh as root first" >&2; exit 1; }
+done
+
+mkdir -p "$cache"
+work=$(mktemp -d "$cache/.build-$upver.XXXXXX")
+trap 'rm -rf "$work"' EXIT
+
+# apt's own source download against a private sources list: the system's apt configuration
+# stays untouched, and the Sources index (signed, checked by apt) gives the checksum.
+apt_opts=(-o "Dir::Etc::SourceList=$work/sources.list" -o Dir::Etc::SourceParts=/dev/null
+          -o "Dir::State::Lists=$work/lists" -o "Dir::Cache=$work/cache" -o Acquire::Languages=none
+          -o APT::Sandbox::User=root)
+mkdir -p "$work/lists/partial" "$work/cache/archives/partial" "$work/src"
+echo "deb-src http://deb.debian.org/debian $suite main" > "$work/sources.list"
+echo "build-lammps: fetching the Sources index of Debian $suite" >&2
+apt-get "${apt_opts[@]}" update >&2
+orig=lammps_$upver.orig.tar.xz
+want=$(apt-cache "${apt_opts[@]}" showsrc lammps |
+       awk -v v="$pkgver" -v f="$orig" '/^Package:/{ok=0} /^Version:/{ok=($2==v)}
+            /^Checksums-Sha256:/{s=1; next} /^[^ ]/{s=0} ok && s && $3==f {print $1; exit}')
+if [ -z "$want" ]; then
+  echo "build-lammps: Debian $suite does not list lammps $pkgver (or its $orig); cannot verify a download" >&2
+  exit 1
+fi
+# The archive answers 404 for this version's .dsc, so apt exits non-zero even when the
+# tarball arrived: the checksum below, not apt's exit code, is the verdict.
+(cd "$work/src" && apt-get "${apt_opts[@]}" source --download-only "lammps=$pkgver" >&2) ||
+  echo "build-lammps: apt-get source reported an error (expected: the .dsc is missing); checking the tarball" >&2
+if [ ! -f "$work/src/$orig" ]; then
+  echo "build-lammps: $orig did not arrive from deb.debian.org" >&2
+  exit 1
+fi
+got=$(sha256sum "$work/src/$orig" | cut -d' ' -f1)
+if [ "$got" != "$want" ]; then
+  echo "build-lammps: checksum mismatch for $orig: got $got, the signed Sources index says $want" >&2
+  exit 1
+fi
+echo "build-lammps: $orig verified (sha256 $got)" >&2
+
+tar -xJf "$work/src/$orig" -C "$work/src"
+srcdir=$(find "$work/src" -mindepth 1 -maxdepth 1 -type d -name 'lammps-*' | head -1)
+echo "build-lammps: building LAMMPS $lmpdate with $jobs jobs (several minutes)" >&2
+cmake -S "$srcdir/cmake" -B "$work/build" -G Ninja -D "CMAKE_INSTALL_PREFIX=$prefix" "${opts[@]}" >&2
+cmake --build "$work/build" -j "$jobs" >&2
+rm -rf "$prefix"
+cmake --install "$work/build" >&2
+# Plugins compile against the full source tree (the installed headers are only the library API).
+mkdir -p "$prefix/share/lammps"
+cp -a "$srcdir/src" "$prefix/share/lammps/src"
+cp -a "$srcdir/cmake" "$prefix/share/lammps/cmake"
+"$prefix/bin/lmp" -h | grep -q "$lmpdate" ||
+  { echo "build-lammps: the installed lmp does not report $lmpdate" >&2; exit 1; }
+"$prefix/bin/lmp" -h | sed -n '/Installed packages:/,/^List of individual/p' | grep -qw PLUGIN ||
+  { echo "build-lammps: the installed lmp lacks the PLUGIN package" >&2; exit 1; }
+printf '%s\n' "$pkgver" "${opts[@]}" > "$prefix/.complete"
+echo "build-lammps: installed LAMMPS $lmpdate into $prefix" >&2
+echo "$prefix"
