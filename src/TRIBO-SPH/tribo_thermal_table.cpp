@@ -34,6 +34,48 @@ bool TriboThermalTable::si_factors(const std::string &units, double &kfac, doubl
   return false;
 }
 
+/* ----------------------------------------------------------------------
+   read the data lines, converted to run units; returns an error message or ""
+------------------------------------------------------------------------- */
+
+std::string TriboThermalTable::read_rank0(LAMMPS *lmp, const std::string &file, double krun,
+                                          double cprun, std::vector<double> &data)
+{
+  const std::string path = utils::get_potential_file_path(file);
+  if (path.empty()) return fmt::format("Fix tribo/heat cannot open thermal table file {}", file);
+  const std::string units = utils::get_potential_units(path, "thermal table");
+  double kfile, cpfile;
+  if (units.empty()) return fmt::format("Thermal table {} has no UNITS: tag in its first line", file);
+  if (!si_factors(units, kfile, cpfile))
+    return fmt::format("Thermal table {} has UNITS: {}; supported are si and micro", file, units);
+  const std::string date = utils::get_potential_date(path, "thermal table");
+  if (!date.empty()) utils::logmesg(lmp, "Reading thermal table {} with DATE: {}\n", file, date);
+
+  TextFileReader reader(path, "thermal table");
+  reader.ignore_comments = true;
+  int lineno = 0;
+  char *line;
+  while ((line = reader.next_line())) {
+    lineno++;
+    try {
+      ValueTokenizer values(line);
+      if (values.count() != 3)
+        return fmt::format("Thermal table {}: data line {} '{}' has {} values, expected 3 "
+                           "(T kappa Cp)", file, lineno, utils::trim(line), values.count());
+      const double temp = values.next_double();
+      const double k = values.next_double() * kfile / krun;
+      const double c = values.next_double() * cpfile / cprun;
+      data.push_back(temp);
+      data.push_back(k);
+      data.push_back(c);
+    } catch (TokenizerException &e) {
+      return fmt::format("Thermal table {}: bad data line {} '{}': {}", file, lineno,
+                         utils::trim(line), e.what());
+    }
+  }
+  return "";
+}
+
 /* ---------------------------------------------------------------------- */
 
 void TriboThermalTable::read(LAMMPS *lmp, const std::string &file, Lookup lookup_mode)
@@ -44,42 +86,16 @@ void TriboThermalTable::read(LAMMPS *lmp, const std::string &file, Lookup lookup
     lmp->error->all(FLERR, "Fix tribo/heat thermal table {}: units {} are not supported; use "
                            "units si or micro", file, run_units);
 
+  // rank 0 reads; a problem becomes one message that every rank reports with error->all
   std::vector<double> data;
-  if (lmp->comm->me == 0) {
-    const std::string path = utils::get_potential_file_path(file);
-    if (path.empty())
-      lmp->error->one(FLERR, "Fix tribo/heat cannot open thermal table file {}", file);
-    const std::string units = utils::get_potential_units(path, "thermal table");
-    double kfile, cpfile;
-    if (units.empty())
-      lmp->error->one(FLERR, "Thermal table {} has no UNITS: tag in its first line", file);
-    if (!si_factors(units, kfile, cpfile))
-      lmp->error->one(FLERR, "Thermal table {} has UNITS: {}; supported are si and micro", file,
-                      units);
-    const std::string date = utils::get_potential_date(path, "thermal table");
-    if (!date.empty()) utils::logmesg(lmp, "Reading thermal table {} with DATE: {}\n", file, date);
-
-    TextFileReader reader(path, "thermal table");
-    reader.ignore_comments = true;
-    int lineno = 0;
-    char *line;
-    while ((line = reader.next_line())) {
-      lineno++;
-      try {
-        ValueTokenizer values(line);
-        if (values.count() != 3)
-          throw TokenizerException("expected 3 values (T kappa Cp)", std::to_string(values.count()));
-        const double temp = values.next_double();
-        const double k = values.next_double() * kfile / krun;
-        const double c = values.next_double() * cpfile / cprun;
-        data.push_back(temp);
-        data.push_back(k);
-        data.push_back(c);
-      } catch (TokenizerException &e) {
-        lmp->error->one(FLERR, "Thermal table {}: bad data line {} '{}': {}", file, lineno,
-                        utils::trim(line), e.what());
-      }
-    }
+  std::string problem;
+  if (lmp->comm->me == 0) problem = read_rank0(lmp, file, krun, cprun, data);
+  int len = (int) problem.size();
+  MPI_Bcast(&len, 1, MPI_INT, 0, lmp->world);
+  if (len) {
+    problem.resize(len);
+    MPI_Bcast(&problem[0], len, MPI_CHAR, 0, lmp->world);
+    lmp->error->all(FLERR, problem);
   }
   int n = (int) data.size();
   MPI_Bcast(&n, 1, MPI_INT, 0, lmp->world);

@@ -42,6 +42,8 @@ class TriboThermalTable {
   std::vector<double> t, kappa, cp, hcum;
   Lookup mode = LINEAR;
 
+  static std::string read_rank0(LAMMPS *lmp, const std::string &file, double krun, double cprun,
+                                std::vector<double> &data);
   double lookup(const std::vector<double> &y, double temp) const;
   int segment(double temp) const;
   double segment_integral(int i, double from, double to) const;

@@ -1,0 +1,59 @@
+# TRIBO-SPH tests: GoogleTest executables driven by ctest, linked to the host's liblammps;
+# the tests load the plugin in-process with 'plugin load'.
+
+find_package(GTest REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+if(NOT LAMMPS_LIBRARY OR NOT EXISTS "${LAMMPS_LIBRARY}")
+  message(FATAL_ERROR "The tests need the host's shared liblammps: set LAMMPS_LIBRARY or LAMMPS_ROOT")
+endif()
+
+find_program(MPIEXEC_EXECUTABLE NAMES mpirun mpiexec)
+set(MPIEXEC_FLAGS --oversubscribe)
+# mpirun refuses root unless told; CI runs as root
+execute_process(COMMAND id -u OUTPUT_VARIABLE _uid OUTPUT_STRIP_TRAILING_WHITESPACE)
+if(_uid STREQUAL "0")
+  list(APPEND MPIEXEC_FLAGS --allow-run-as-root)
+endif()
+
+add_library(tribo_test_main STATIC test_main.cpp)
+target_link_libraries(tribo_test_main PUBLIC GTest::gtest MPI::MPI_CXX)
+
+set(TEST_ENV "OMP_NUM_THREADS=1;OMPI_MCA_rmaps_base_oversubscribe=1;LAMMPS_POTENTIALS=${CMAKE_SOURCE_DIR}/potentials")
+
+# add_tribo_test(name RANKS 1 2 SOURCES ...)
+function(add_tribo_test name)
+  cmake_parse_arguments(T "" "" "RANKS;SOURCES" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE tribo_test_main lammps_headers "${LAMMPS_LIBRARY}"
+                                        yaml-cpp Eigen3::Eigen)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                                             ${CMAKE_SOURCE_DIR}/src/TRIBO-SPH)
+  target_compile_definitions(${name} PRIVATE
+    "TRIBO_SPH_PLUGIN=\"$<TARGET_FILE:tribosphplugin>\""
+    "TRIBO_SPH_WRONG_VERSION_PLUGIN=\"$<TARGET_FILE:tribosph_wrongversion>\""
+    "TRIBO_SPH_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\""
+    "TRIBO_SPH_TEST_DATA=\"${CMAKE_CURRENT_SOURCE_DIR}\"")
+  add_dependencies(${name} tribosphplugin tribosph_wrongversion)
+  if(NOT T_RANKS)
+    set(T_RANKS 1)
+  endif()
+  foreach(n ${T_RANKS})
+    if(n EQUAL 1)
+      add_test(NAME ${name} COMMAND ${name})
+    else()
+      add_test(NAME ${name}_np${n}
+               COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_FLAGS} -np ${n} $<TARGET_FILE:${name}>)
+    endif()
+    set(_t ${name})
+    if(NOT n EQUAL 1)
+      set(_t ${name}_np${n})
+    endif()
+    set_tests_properties(${_t} PROPERTIES ENVIRONMENT "${TEST_ENV}"
+                         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  endforeach()
+endfunction()
+
+add_tribo_test(test_kernel SOURCES test_kernel.cpp)
+add_tribo_test(test_plugin SOURCES test_plugin.cpp)
+add_tribo_test(test_pair_tribo_sph RANKS 1 2 SOURCES test_pair_tribo_sph.cpp)

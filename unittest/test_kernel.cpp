@@ -1,0 +1,122 @@
+// The kernel and the local physics alone (no LAMMPS): normalisation, derivative, moments,
+// Jaumann rate against explicit 3x3 matrix algebra, viscosity and conduction signs.
+
+#include "tribo_sph_kernel.h"
+#include "tribo_sph_physics.h"
+
+#include "gtest/gtest.h"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <random>
+
+using namespace TriboSPH;
+
+// radial integrals over 3-D space, 4 pi int_0^R r^2 r^n W dr, by composite Simpson
+static double radial_moment(int n, double h, double rmax)
+{
+  const int steps = 20000;
+  const double dr = rmax / steps;
+  double sum = 0.0;
+  for (int k = 0; k <= steps; k++) {
+    const double r = k * dr;
+    const double w = (k == 0 || k == steps) ? 1.0 : ((k % 2) ? 4.0 : 2.0);
+    sum += w * r * r * std::pow(r, n) * kernel_w(r, h);
+  }
+  return 4.0 * M_PI * sum * dr / 3.0;
+}
+
+TEST(Kernel, NormalisedToOne)
+{
+  for (double h : {0.3, 1.0, 2.7}) EXPECT_NEAR(radial_moment(0, h, 12.0 * h), 1.0, 1.0e-8) << h;
+}
+
+TEST(Kernel, SecondMomentVanishes)
+{
+  // 4th-order kernel: int r^2 W dV = 0 (a plain Gaussian would give 1.5 h^2)
+  const double h = 1.3;
+  EXPECT_NEAR(radial_moment(2, h, 12.0 * h) / (h * h), 0.0, 1.0e-8);
+}
+
+TEST(Kernel, DerivativeMatchesFiniteDifference)
+{
+  const double h = 1.1;
+  for (double r : {0.05, 0.4, 1.0, 1.7, 2.5, 3.3}) {
+    const double d = 1.0e-5 * h;
+    const double fd = (kernel_w(r + d, h) - kernel_w(r - d, h)) / (2.0 * d);
+    EXPECT_NEAR(kernel_dwdr(r, h), fd, 1.0e-8 * std::fabs(kernel_w(0.0, h) / h)) << r;
+    EXPECT_NEAR(kernel_f(r * r, h), kernel_dwdr(r, h) / r, 1.0e-12 * std::fabs(kernel_f(r * r, h)))
+        << r;
+  }
+}
+
+TEST(Kernel, ValuesAtKnownPoints)
+{
+  EXPECT_NEAR(kernel_w(0.0, 1.0), 2.5 / std::pow(M_PI, 1.5), 1.0e-15);
+  // zero crossing of W at q^2 = 5/2, turning point of W at q^2 = 7/2
+  EXPECT_NEAR(kernel_w(std::sqrt(2.5), 1.0), 0.0, 1.0e-16);
+  EXPECT_NEAR(kernel_dwdr(std::sqrt(3.5), 1.0), 0.0, 1.0e-16);
+}
+
+TEST(Physics, EquationOfState)
+{
+  EXPECT_DOUBLE_EQ(pressure_linear(7.86, 7.86, 1.0e8), 0.0);
+  EXPECT_GT(pressure_linear(7.87, 7.86, 1.0e8), 0.0);    // compressed: positive pressure
+  EXPECT_NEAR(sound_speed(7.86, 1.075e8, 5.25e7), std::sqrt((1.075e8 + 7.0e7) / 7.86), 1e-9);
+  EXPECT_NEAR(smoothing_length(5.01, 7.86, 1.2), 1.2 * std::cbrt(5.01 / 7.86), 1e-14);
+}
+
+TEST(Physics, ViscosityOnlyForApproachingPairs)
+{
+  EXPECT_EQ(monaghan_pi(+1.0, 1.0, 1.0, 10.0, 1.0, 0.1, 0.1, 0.01), 0.0);
+  EXPECT_EQ(monaghan_pi(0.0, 1.0, 1.0, 10.0, 1.0, 0.1, 0.1, 0.01), 0.0);
+  const double pi = monaghan_pi(-1.0, 1.0, 1.0, 10.0, 2.0, 0.1, 0.1, 0.01);
+  const double phi = -1.0 / 1.01;
+  EXPECT_NEAR(pi, (-0.1 * 10.0 * phi + 0.1 * phi * phi) / 2.0, 1e-15);
+  EXPECT_GT(pi, 0.0);
+}
+
+TEST(Physics, ConductionFlowsFromHotToCold)
+{
+  const double h = 1.0, r = 1.0;
+  const double f = kernel_f(r * r, h);
+  ASSERT_LT(f, 0.0);
+  // i hotter than j: i loses energy
+  EXPECT_LT(conduction_rate(pair_conductivity(80.0, 80.0), 10.0, f, r * r, h, 7.86, 7.86, 0.01), 0.0);
+  EXPECT_DOUBLE_EQ(pair_conductivity(80.0, 80.0), 160.0);
+  EXPECT_DOUBLE_EQ(pair_conductivity(0.0, 0.0), 0.0);
+}
+
+TEST(Physics, JaumannRateMatchesMatrixAlgebra)
+{
+  std::mt19937 gen(42);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 20; trial++) {
+    Eigen::Matrix3d l, s;
+    for (int a = 0; a < 3; a++)
+      for (int b = 0; b < 3; b++) l(a, b) = u(gen);
+    s << u(gen), u(gen), u(gen), 0, u(gen), u(gen), 0, 0, u(gen);
+    s(1, 0) = s(0, 1);
+    s(2, 0) = s(0, 2);
+    s(2, 1) = s(1, 2);
+    const double g = 2.5;
+    const Eigen::Matrix3d d = 0.5 * (l + l.transpose());
+    const Eigen::Matrix3d w = 0.5 * (l - l.transpose());
+    const Eigen::Matrix3d ref =
+        2.0 * g * (d - d.trace() / 3.0 * Eigen::Matrix3d::Identity()) + s * w.transpose() + w * s;
+
+    double lv[9], sv[6], ds[6];
+    for (int a = 0; a < 3; a++)
+      for (int b = 0; b < 3; b++) lv[3 * a + b] = l(a, b);
+    sv[0] = s(0, 0), sv[1] = s(1, 1), sv[2] = s(2, 2), sv[3] = s(0, 1), sv[4] = s(0, 2),
+    sv[5] = s(1, 2);
+    jaumann_rate(sv, lv, g, ds);
+    EXPECT_NEAR(ds[0], ref(0, 0), 1e-13);
+    EXPECT_NEAR(ds[1], ref(1, 1), 1e-13);
+    EXPECT_NEAR(ds[2], ref(2, 2), 1e-13);
+    EXPECT_NEAR(ds[3], ref(0, 1), 1e-13);
+    EXPECT_NEAR(ds[4], ref(0, 2), 1e-13);
+    EXPECT_NEAR(ds[5], ref(1, 2), 1e-13);
+    EXPECT_NEAR(ds[0] + ds[1] + ds[2], 0.0, 1e-13);    // the deviator stays traceless
+  }
+}

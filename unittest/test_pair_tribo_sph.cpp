@@ -1,0 +1,221 @@
+// Rates and forces of pair tribo/sph against an independent brute-force O(N^2) evaluation of
+// eqs. (1)-(3) of the paper (MODEL.md), for a random 30-particle cluster of two materials
+// with random velocities, densities, stresses and temperatures; newton on and off, fixed and
+// adaptive h, with and without stress and conduction.  Run on 1 and 2 MPI ranks by ctest.
+
+#include "tribo_test.h"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <map>
+#include <random>
+
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+
+namespace {
+
+struct Particle {
+  int type;
+  double mass;
+  Vector3d x, v;
+  double rho, temp;
+  Matrix3d s;
+};
+
+struct Material {
+  double rho0, bulk, shear;
+};
+
+struct Rates {
+  Vector3d force;
+  double drho, dedt;
+  Matrix3d ds;
+};
+
+// iron conductivity of potentials/Fe.thermal between 300 and 400 K, in micro units
+double iron_kappa(double t)
+{
+  const double tab[3][2] = {{300.0, 80.2}, {350.0, 74.4}, {400.0, 69.5}};
+  const int i = (t < 350.0) ? 0 : 1;
+  const double w = (t - tab[i][0]) / (tab[i + 1][0] - tab[i][0]);
+  return 1.0e3 * (tab[i][1] + w * (tab[i + 1][1] - tab[i][1]));
+}
+
+struct Options {
+  bool newton, adaptive, stress, heat;
+};
+
+const double ETA = 1.2, KCUT = 3.0, VA = 0.1, VB = 0.1, EPS = 0.01;
+
+std::vector<Rates> brute_force(const std::vector<Particle> &p, const std::map<int, Material> &mat,
+                               const Options &o)
+{
+  const size_t n = p.size();
+  std::vector<double> h(n), c(n);
+  std::vector<Matrix3d> sigma(n);
+  for (size_t i = 0; i < n; i++) {
+    const Material &m = mat.at(p[i].type);
+    h[i] = ETA * std::cbrt(p[i].mass / (o.adaptive ? p[i].rho : m.rho0));
+    const double g = o.stress ? m.shear : 0.0;
+    c[i] = std::sqrt((m.bulk + 4.0 * g / 3.0) / p[i].rho);
+    const double pres = m.bulk * (p[i].rho / m.rho0 - 1.0);
+    sigma[i] = -pres * Matrix3d::Identity() + (o.stress ? p[i].s : Matrix3d::Zero());
+  }
+  std::vector<Rates> out(n);
+  for (size_t i = 0; i < n; i++) {
+    Vector3d acc = Vector3d::Zero();
+    double drho = 0.0, dedt = 0.0;
+    Matrix3d l = Matrix3d::Zero();
+    for (size_t j = 0; j < n; j++) {
+      if (j == i) continue;
+      const Vector3d rij = p[i].x - p[j].x;
+      const double r = rij.norm();
+      const double hij = 0.5 * (h[i] + h[j]);
+      if (r >= KCUT * hij) continue;
+      const double q = r / hij;
+      const double dwdr =
+          -2.0 * q / (std::pow(M_PI, 1.5) * std::pow(hij, 4)) * (3.5 - q * q) * std::exp(-q * q);
+      const Vector3d gradw = dwdr * rij / r;
+      const Vector3d vij = p[i].v - p[j].v;
+      double pi_ij = 0.0;
+      if (vij.dot(rij) < 0.0) {
+        const double phi = hij * vij.dot(rij) / (r * r + EPS * hij * hij);
+        pi_ij = (-VA * 0.5 * (c[i] + c[j]) * phi + VB * phi * phi) / (0.5 * (p[i].rho + p[j].rho));
+      }
+      const Matrix3d t = sigma[i] / (p[i].rho * p[i].rho) + sigma[j] / (p[j].rho * p[j].rho) -
+          pi_ij * Matrix3d::Identity();
+      acc += p[j].mass * t * gradw;
+      drho += p[j].mass * vij.dot(gradw);
+      const Matrix3d vjig = (p[j].v - p[i].v) * gradw.transpose();
+      dedt += 0.5 * p[j].mass * (t.array() * vjig.array()).sum();
+      l += (p[j].mass / p[j].rho) * vjig;
+      if (o.heat) {
+        const double ki = iron_kappa(p[i].temp), kj = iron_kappa(p[j].temp);
+        dedt += p[j].mass / (p[i].rho * p[j].rho) * (4.0 * ki * kj / (ki + kj)) *
+            (p[i].temp - p[j].temp) * rij.dot(gradw) / (r * r + EPS * hij * hij);
+      }
+    }
+    const double g = mat.at(p[i].type).shear;
+    const Matrix3d d = 0.5 * (l + l.transpose());
+    const Matrix3d w = 0.5 * (l - l.transpose());
+    out[i].ds = 2.0 * g * (d - d.trace() / 3.0 * Matrix3d::Identity()) + p[i].s * w.transpose() +
+        w * p[i].s;
+    out[i].force = p[i].mass * acc;
+    out[i].drho = drho;
+    out[i].dedt = dedt;
+  }
+  return out;
+}
+
+std::vector<Particle> random_cluster(int n, unsigned seed)
+{
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<Particle> p;
+  while ((int) p.size() < n) {
+    Vector3d x(1.6 * u(gen), 1.6 * u(gen), 1.6 * u(gen));
+    bool close = false;
+    for (const auto &q : p) close = close || (q.x - x).norm() < 0.45;
+    if (close) continue;
+    Particle a;
+    a.type = (p.size() % 3 == 0) ? 2 : 1;
+    a.mass = (a.type == 1) ? 5.01 : 6.3;
+    a.x = x;
+    a.v = Vector3d(u(gen), u(gen), u(gen)) * 20.0;
+    a.rho = ((a.type == 1) ? 7.86 : 8.9) * (1.0 + 0.01 * u(gen));
+    a.temp = 350.0 + 45.0 * u(gen);
+    Matrix3d s;
+    s << u(gen), u(gen), u(gen), 0.0, u(gen), u(gen), 0.0, 0.0, 0.0;
+    s(1, 0) = s(0, 1);
+    s(2, 0) = s(0, 2);
+    s(2, 1) = s(1, 2);
+    s(2, 2) = -s(0, 0) - s(1, 1);
+    a.s = 1.0e5 * s;
+    p.push_back(a);
+  }
+  return p;
+}
+
+}    // namespace
+
+class PairBruteForce : public TriboTest::LammpsTest, public ::testing::WithParamInterface<Options> {};
+
+TEST_P(PairBruteForce, RatesMatchIndependentSum)
+{
+  const Options o = GetParam();
+  const std::map<int, Material> mat = {{1, {7.86, 1.075e8, 5.25e7}}, {2, {8.9, 1.4e8, 4.8e7}}};
+  const auto p = random_cluster(30, 2024);
+
+  cmds({"units micro", "atom_style atomic", "atom_modify map array", "boundary f f f",
+        std::string("newton ") + (o.newton ? "on" : "off"), "region box block -6 6 -6 6 -6 6",
+        "create_box 2 box", "mass 1 5.01", "mass 2 6.3", "comm_modify vel yes"});
+  for (const auto &a : p)
+    cmd(fmt::format("create_atoms {} single {:.17g} {:.17g} {:.17g} units box", a.type, a.x[0],
+                    a.x[1], a.x[2]));
+  cmd(fmt::format("pair_style tribo/sph h {} stress {} conduction {}",
+                  o.adaptive ? "adaptive hmax 1.2" : "fixed", o.stress ? "elastic" : "none",
+                  o.heat ? "yes" : "no"));
+  cmds({"pair_coeff 1 1 7.86 1.075e8 5.25e7", "pair_coeff 2 2 8.9 1.4e8 4.8e7", "pair_coeff 1 2",
+        "fix sph all tribo/sph"});
+  if (o.heat) cmd("fix heat all tribo/heat Fe.thermal");
+  const char *sname[6] = {"1", "2", "3", "4", "5", "6"};
+  const int sidx[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}};
+  for (size_t k = 0; k < p.size(); k++) {
+    const auto &a = p[k];
+    const int id = (int) k + 1;
+    cmd(fmt::format("set atom {} vx {:.17g} vy {:.17g} vz {:.17g} d_tribo_rho {:.17g}", id,
+                    a.v[0], a.v[1], a.v[2], a.rho));
+    for (int c = 0; c < 6; c++)
+      cmd(fmt::format("set atom {} d2_tribo_s[{}] {:.17g}", id, sname[c],
+                      a.s(sidx[c][0], sidx[c][1])));
+    if (o.heat) cmd(fmt::format("set atom {} temperature {:.17g}", id, a.temp));
+  }
+  cmd("run 0 post no");
+
+  const auto ref = brute_force(p, mat, o);
+  double fscale = 0.0, rscale = 0.0, escale = 0.0, sscale = 0.0;
+  for (const auto &r : ref) {
+    fscale = std::max(fscale, r.force.norm());
+    rscale = std::max(rscale, std::fabs(r.drho));
+    escale = std::max(escale, std::fabs(r.dedt));
+    sscale = std::max(sscale, r.ds.norm());
+  }
+  ASSERT_GT(fscale, 0.0);
+  ASSERT_GT(rscale, 0.0);
+  ASSERT_GT(escale, 0.0);
+
+  auto *atom = lmp->atom;
+  const double *drho = dvec("tribo_drho_prev");
+  const double *dedt = dvec("tribo_de_prev");
+  double **ds = darr("tribo_ds_prev");
+  const double tol = 1.0e-10;
+  int checked = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const auto &r = ref[atom->tag[i] - 1];
+    for (int k = 0; k < 3; k++) EXPECT_NEAR(atom->f[i][k], r.force[k], tol * fscale) << i;
+    EXPECT_NEAR(drho[i], r.drho, tol * rscale);
+    EXPECT_NEAR(dedt[i], r.dedt, tol * escale);
+    for (int c = 0; c < 6; c++)
+      EXPECT_NEAR(ds[i][c], o.stress ? r.ds(sidx[c][0], sidx[c][1]) : 0.0, tol * sscale + 1e-300);
+    checked++;
+  }
+  int total = 0;
+  MPI_Allreduce(&checked, &total, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
+  EXPECT_EQ(total, 30);
+
+  // linear momentum: the pair forces sum to zero
+  for (int k = 0; k < 3; k++)
+    EXPECT_NEAR(sum_atoms([&](int i) { return atom->f[i][k]; }), 0.0, 1e-12 * fscale * 30);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Variants, PairBruteForce,
+    ::testing::Values(Options{true, false, true, true}, Options{false, false, true, true},
+                      Options{true, true, true, true}, Options{false, true, true, false},
+                      Options{true, false, false, false}, Options{false, false, false, true}),
+    [](const ::testing::TestParamInfo<Options> &info) {
+      const Options &o = info.param;
+      return std::string(o.newton ? "NewtonOn" : "NewtonOff") + (o.adaptive ? "Adaptive" : "Fixed") +
+          (o.stress ? "Stress" : "NoStress") + (o.heat ? "Heat" : "NoHeat");
+    });

@@ -1,0 +1,56 @@
+// plugin load: our styles are registered; a build for another LAMMPS version is refused.
+
+#include "tribo_test.h"
+
+#include "force.h"
+#include "modify.h"
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+using TriboTest::LammpsTest;
+
+TEST_F(LammpsTest, PluginRegistersItsStyles)
+{
+  EXPECT_EQ(lmp->force->pair_map->count("tribo/sph"), 1u);
+  EXPECT_EQ(lmp->modify->fix_map->count("tribo/sph"), 1u);
+  EXPECT_EQ(lmp->modify->fix_map->count("tribo/heat"), 1u);
+}
+
+TEST_F(LammpsTest, PluginLoadTwiceIsHarmless)
+{
+  cmd(std::string("plugin load ") + TRIBO_SPH_PLUGIN);
+  EXPECT_EQ(lmp->force->pair_map->count("tribo/sph"), 1u);
+}
+
+class PluginMismatch : public ::testing::Test {};
+
+TEST_F(PluginMismatch, RefusesOtherVersionWithClearMessage)
+{
+  const std::string screen = "plugin_mismatch.screen";
+  {
+    std::vector<std::string> args = {"tribotest", "-log", "none", "-nocite", "-screen", screen};
+    std::vector<char *> argv;
+    for (auto &a : args) argv.push_back(&a[0]);
+    auto *lmp = new LAMMPS_NS::LAMMPS((int) argv.size(), argv.data(), MPI_COMM_WORLD);
+    lmp->input->one(std::string("plugin load ") + TRIBO_SPH_WRONG_VERSION_PLUGIN);
+    EXPECT_EQ(lmp->force->pair_map->count("tribo/sph"), 0u);
+    EXPECT_EQ(lmp->modify->fix_map->count("tribo/sph"), 0u);
+    EXPECT_EQ(lmp->modify->fix_map->count("tribo/heat"), 0u);
+    EXPECT_ANY_THROW(lmp->input->one("pair_style tribo/sph"));
+    delete lmp;
+  }
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  if (me == 0) {
+    std::ifstream in(screen);
+    std::stringstream text;
+    text << in.rdbuf();
+    EXPECT_NE(text.str().find("compiled for LAMMPS version '1 Jan 2000'"), std::string::npos)
+        << text.str();
+    EXPECT_NE(text.str().find("no styles registered"), std::string::npos) << text.str();
+    EXPECT_NE(text.str().find("Rebuild the plugin"), std::string::npos) << text.str();
+    std::remove(screen.c_str());
+  }
+}

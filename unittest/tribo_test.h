@@ -1,0 +1,113 @@
+// Shared helpers of the TRIBO-SPH tests: a LAMMPS instance with the plugin loaded, commands,
+// error assertions and MPI-reduced per-atom sums.
+
+#ifndef TRIBO_TEST_H
+#define TRIBO_TEST_H
+
+#include "atom.h"
+#include "exceptions.h"
+#include "input.h"
+#include "lammps.h"
+
+#include "gtest/gtest.h"
+
+#include <mpi.h>
+#include <functional>
+#include <regex>
+#include <string>
+#include <vector>
+
+#ifndef TRIBO_SPH_PLUGIN
+#error "TRIBO_SPH_PLUGIN must name the plugin to load"
+#endif
+
+namespace TriboTest {
+
+inline std::string source_dir()
+{
+  return TRIBO_SPH_SOURCE_DIR;
+}
+
+class LammpsTest : public ::testing::Test {
+ protected:
+  LAMMPS_NS::LAMMPS *lmp = nullptr;
+
+  void SetUp() override { open(); }
+  void TearDown() override { close(); }
+
+  void open(const std::string &screen = "none")
+  {
+    std::vector<std::string> args = {"tribotest", "-log", "none", "-nocite", "-screen", screen};
+    std::vector<char *> argv;
+    for (auto &a : args) argv.push_back(&a[0]);
+    lmp = new LAMMPS_NS::LAMMPS((int) argv.size(), argv.data(), MPI_COMM_WORLD);
+    cmd(std::string("plugin load ") + TRIBO_SPH_PLUGIN);
+  }
+  void close()
+  {
+    delete lmp;
+    lmp = nullptr;
+  }
+  void cmd(const std::string &line) { lmp->input->one(line); }
+  void cmds(const std::vector<std::string> &lines)
+  {
+    for (const auto &l : lines) cmd(l);
+  }
+  int nprocs() const
+  {
+    int n;
+    MPI_Comm_size(MPI_COMM_WORLD, &n);
+    return n;
+  }
+  // sum over all atoms of a per-local-atom value
+  double sum_atoms(const std::function<double(int)> &fn) const
+  {
+    double mine = 0.0, all = 0.0;
+    for (int i = 0; i < lmp->atom->nlocal; i++) mine += fn(i);
+    MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    return all;
+  }
+  double max_atoms(const std::function<double(int)> &fn) const
+  {
+    double mine = -1.0e300, all = 0.0;
+    for (int i = 0; i < lmp->atom->nlocal; i++) mine = std::max(mine, fn(i));
+    MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+    return all;
+  }
+  double *dvec(const char *name) const
+  {
+    int flag, cols;
+    const int idx = lmp->atom->find_custom(name, flag, cols);
+    EXPECT_GE(idx, 0) << name;
+    return (idx >= 0) ? lmp->atom->dvector[idx] : nullptr;
+  }
+  double **darr(const char *name) const
+  {
+    int flag, cols;
+    const int idx = lmp->atom->find_custom(name, flag, cols);
+    EXPECT_GE(idx, 0) << name;
+    return (idx >= 0) ? lmp->atom->darray[idx] : nullptr;
+  }
+  double mass_of(int i) const
+  {
+    return lmp->atom->rmass ? lmp->atom->rmass[i] : lmp->atom->mass[lmp->atom->type[i]];
+  }
+};
+
+}    // namespace TriboTest
+
+// The command (or block) must raise a LAMMPS error whose message matches the regex.
+#define EXPECT_LMP_ERROR(code, pattern)                                                  \
+  do {                                                                                   \
+    bool caught_ = false;                                                                \
+    try {                                                                                \
+      code;                                                                              \
+    } catch (LAMMPS_NS::LAMMPSException & e_) {                                          \
+      caught_ = true;                                                                    \
+      EXPECT_TRUE(std::regex_search(std::string(e_.what()), std::regex(pattern)))        \
+          << "message: " << e_.what() << "\nexpected: " << (pattern);                    \
+    }                                                                                    \
+    EXPECT_TRUE(caught_) << "no LAMMPS error for: " #code;                               \
+  } while (0)
+
+#endif
