@@ -128,7 +128,7 @@ void FixTriboSPH::init()
   double *rho = density();
   const int *type = atom->type;
   for (int i = 0; i < atom->nlocal; i++)
-    if (rho[i] <= 0.0 && pair->has_material(type[i])) rho[i] = pair->reference_density(type[i]);
+    if (rho[i] == 0.0 && pair->has_material(type[i])) rho[i] = pair->reference_density(type[i]);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -39,6 +39,7 @@ PairTriboSPH::PairTriboSPH(LAMMPS *lmp) :
     prep(nullptr), comm_mode(0), heat_on(0), fix_sph(nullptr), fix_heat(nullptr)
 {
   restartinfo = 1;
+  writedata = 1;
   single_enable = 0;    // no pair potential: the elastic energy lives in u, not in a pair sum
   one_coeff = 0;
   no_virial_fdotr_compute = 1;    // forces are tallied pair by pair (hybrid/overlay safe)

@@ -1,0 +1,147 @@
+// Bad input to every style gives a LAMMPS error with a clear message, never a crash.
+
+#include "tribo_test.h"
+
+#include <cstdio>
+#include <fstream>
+
+using TriboTest::LammpsTest;
+
+class BadInput : public LammpsTest {
+ protected:
+  void box()
+  {
+    cmds({"units micro", "atom_style atomic", "lattice sc 0.855", "region box block 0 4 0 4 0 4", "create_box 2 box",
+          "create_atoms 1 box", "mass * 5.0", "comm_modify vel yes"});
+  }
+  void good_pair()
+  {
+    cmds({"pair_style tribo/sph", "pair_coeff * * 7.86 1.075e8 5.25e7"});
+  }
+  void table(const std::string &name, const std::string &text)
+  {
+    std::ofstream(name) << text;
+  }
+};
+
+TEST_F(BadInput, PairStyleKeywords)
+{
+  box();
+  EXPECT_LMP_ERROR(cmd("pair_style tribo/sph bogus 1"), "Unknown pair style tribo/sph keyword 'bogus'");
+  EXPECT_LMP_ERROR(cmd("pair_style tribo/sph cutoff"), "pair_style tribo/sph cutoff");
+  EXPECT_LMP_ERROR(cmd("pair_style tribo/sph cutoff abc"), "Expected floating point");
+  EXPECT_LMP_ERROR(cmd("pair_style tribo/sph cutoff -1"), "cutoff must be > 0");
+  EXPECT_LMP_ERROR(cmd("pair_style tribo/sph h wobbly"), "h must be 'fixed' or 'adaptive'");
+  EXPECT_LMP_ERROR(cmd("pair_style tribo/sph eta 0"), "eta must be > 0");
+  EXPECT_LMP_ERROR(cmd("pair_style tribo/sph hmax 0.5"), "hmax must be >= 1");
+  EXPECT_LMP_ERROR(cmd("pair_style tribo/sph viscosity 0.1"), "pair_style tribo/sph viscosity");
+  EXPECT_LMP_ERROR(cmd("pair_style tribo/sph viscosity -1 0"), "viscosity A and B must be >= 0");
+  EXPECT_LMP_ERROR(cmd("pair_style tribo/sph eps 0"), "eps must be > 0");
+  EXPECT_LMP_ERROR(cmd("pair_style tribo/sph stress plastic"), "stress must be 'elastic' or 'none'");
+  EXPECT_LMP_ERROR(cmd("pair_style tribo/sph conduction maybe"), "Expected boolean");
+}
+
+TEST_F(BadInput, PairCoeff)
+{
+  box();
+  cmd("pair_style tribo/sph");
+  EXPECT_LMP_ERROR(cmd("pair_coeff 1 1 7.86 1e8"), "takes 'I J rho0 K G'");
+  EXPECT_LMP_ERROR(cmd("pair_coeff 1 1 -7.86 1e8 1e7"), "rho0 must be > 0");
+  EXPECT_LMP_ERROR(cmd("pair_coeff 1 1 7.86 0 1e7"), "bulk modulus K must be > 0");
+  EXPECT_LMP_ERROR(cmd("pair_coeff 1 1 7.86 1e8 -1"), "shear modulus G must be >= 0");
+  EXPECT_LMP_ERROR(cmd("pair_coeff 1 1"), "needs the material: rho0 K G");
+  EXPECT_LMP_ERROR(cmd("pair_coeff 1 2 7.86 1e8 1e7"), "a material belongs to one type");
+  EXPECT_LMP_ERROR(cmd("pair_coeff 1 3 7.86 1e8 1e7"), "Numeric index 3 is out of bounds");
+}
+
+TEST_F(BadInput, MissingMaterialOfAType)
+{
+  box();
+  cmds({"pair_style tribo/sph", "pair_coeff 1 1 7.86 1e8 1e7", "fix sph all tribo/sph"});
+  // LAMMPS's own check of pair_coeff I I comes first
+  EXPECT_LMP_ERROR(cmd("run 0"), "All pair coeffs are not set");
+}
+
+TEST_F(BadInput, FixTriboSPHMissingTwiceOrBad)
+{
+  box();
+  good_pair();
+  EXPECT_LMP_ERROR(cmd("run 0"), "needs exactly one fix tribo/sph \\(found 0\\)");
+  EXPECT_LMP_ERROR(cmd("fix sph all tribo/sph courant 2"), "courant must be in \\(0,1\\]");
+  EXPECT_LMP_ERROR(cmd("fix sph all tribo/sph nonsense"), "Unknown fix tribo/sph keyword 'nonsense'");
+  cmd("fix sph all tribo/sph");
+  EXPECT_LMP_ERROR(cmd("fix sph2 all tribo/sph"), "may be defined only once \\(fix sph exists\\)");
+}
+
+TEST_F(BadInput, PairNeedsGhostVelocities)
+{
+  cmds({"units micro", "atom_style atomic", "lattice sc 0.855", "region box block 0 4 0 4 0 4", "create_box 1 box",
+        "create_atoms 1 box", "mass * 5.0"});
+  good_pair();
+  cmd("fix sph all tribo/sph");
+  EXPECT_LMP_ERROR(cmd("run 0"), "use 'comm_modify vel yes'");
+}
+
+TEST_F(BadInput, FixNeedsPair)
+{
+  box();
+  cmds({"pair_style zero 2.0", "pair_coeff * *", "fix sph all tribo/sph"});
+  EXPECT_LMP_ERROR(cmd("run 0"), "Fix tribo/sph needs pair style tribo/sph");
+}
+
+TEST_F(BadInput, ThermalTables)
+{
+  box();
+  good_pair();
+  cmd("fix sph all tribo/sph");
+  EXPECT_LMP_ERROR(cmd("fix heat all tribo/heat"), "fix tribo/heat");
+  EXPECT_LMP_ERROR(cmd("fix heat all tribo/heat no_such_file.thermal"), "cannot open thermal table file no_such_file.thermal");
+  table("bad1.thermal", "# DATE: 2026-12-12 UNITS: si\n300 80 450\n400 seventy 490\n");
+  EXPECT_LMP_ERROR(cmd("fix heat all tribo/heat bad1.thermal"), "bad data line 2");
+  table("bad2.thermal", "# DATE: 2026-12-12 UNITS: si\n300 80 450\n400 70\n");
+  EXPECT_LMP_ERROR(cmd("fix heat all tribo/heat bad2.thermal"), "has 2 values, expected 3");
+  table("bad3.thermal", "# DATE: 2026-12-12 UNITS: metal\n300 80 450\n400 70 490\n");
+  EXPECT_LMP_ERROR(cmd("fix heat all tribo/heat bad3.thermal"), "UNITS: metal; supported are si and micro");
+  table("bad4.thermal", "# DATE: 2026-12-12 UNITS: si\n300 80 450\n300 70 490\n");
+  EXPECT_LMP_ERROR(cmd("fix heat all tribo/heat bad4.thermal"), "temperatures must increase, but 300 follows 300");
+  table("bad5.thermal", "# DATE: 2026-12-12 CONTRIBUTOR: nobody\n300 80 450\n400 70 490\n");
+  EXPECT_LMP_ERROR(cmd("fix heat all tribo/heat bad5.thermal"), "has no UNITS: tag");
+  table("bad6.thermal", "# DATE: 2026-12-12 UNITS: si\n300 80 450\n");
+  EXPECT_LMP_ERROR(cmd("fix heat all tribo/heat bad6.thermal"), "needs at least 2 data lines");
+  table("bad7.thermal", "# DATE: 2026-12-12 UNITS: si\n300 80 450\n400 -70 490\n");
+  EXPECT_LMP_ERROR(cmd("fix heat all tribo/heat bad7.thermal"), "must be > 0");
+  EXPECT_LMP_ERROR(cmd("fix heat all tribo/heat Fe.thermal lookup cubic"), "lookup must be 'linear' or 'nearest'");
+  EXPECT_LMP_ERROR(cmd("fix heat all tribo/heat Fe.thermal hold nogroup 300"), "group nogroup does not exist");
+  EXPECT_LMP_ERROR(cmd("fix heat all tribo/heat Fe.thermal hold all -3"), "temperature must be > 0");
+  EXPECT_LMP_ERROR(cmd("fix heat all tribo/heat Fe.thermal extra"), "Unknown fix tribo/heat keyword 'extra'");
+  for (int k = 1; k <= 7; k++) std::remove(fmt::format("bad{}.thermal", k).c_str());
+}
+
+TEST_F(BadInput, ThermalTableNeedsSupportedUnits)
+{
+  cmds({"units metal", "atom_style atomic", "lattice sc 0.855", "region box block 0 4 0 4 0 4", "create_box 1 box",
+        "create_atoms 1 box", "mass * 5.0", "comm_modify vel yes"});
+  good_pair();
+  cmd("fix sph all tribo/sph");
+  EXPECT_LMP_ERROR(cmd("fix heat all tribo/heat Fe.thermal"), "units metal are not supported");
+}
+
+TEST_F(BadInput, TemperatureOutsideTheTable)
+{
+  box();
+  good_pair();
+  cmds({"fix sph all tribo/sph", "fix heat all tribo/heat Fe.thermal"});
+  EXPECT_LMP_ERROR(cmd("run 0"), "temperature 0 of atom 1 at step 0 is outside the thermal table \\(100 to 1000\\)");
+  cmds({"set group all temperature 300", "set atom 7 temperature 1200"});
+  EXPECT_LMP_ERROR(cmd("run 0"), "temperature 1200 of atom 7");
+}
+
+TEST_F(BadInput, UnphysicalStateStopsTheRun)
+{
+  box();
+  good_pair();
+  cmds({"fix sph all tribo/sph", "timestep 1e-5", "run 0 post no", "set atom 5 d_tribo_rho -1"});
+  EXPECT_LMP_ERROR(cmd("run 5 post no"),
+                   "Fix tribo/sph: density of atom 5 is -1 at step 0; the CFL estimate of the "
+                   "stable time step is [0-9.e+-]+ \\(time step 1e-05\\)");
+}
