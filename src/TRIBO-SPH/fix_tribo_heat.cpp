@@ -30,7 +30,7 @@ using namespace FixConst;
 /* ---------------------------------------------------------------------- */
 
 FixTriboHeat::FixTriboHeat(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), dtv(0.0), have_prev(0), idtemp0(-1), own_temperature(0), held_heat(0.0),
+    Fix(lmp, narg, arg), dtv(0.0), have_prev(0), idtemp0(-1), own_temperature(0), own_state(0), held_heat(0.0),
     held_rate_prev(0.0), pair(nullptr)
 {
   if (narg < 4) utils::missing_cmd_args(FLERR, "fix tribo/heat", error);
@@ -81,7 +81,7 @@ FixTriboHeat::FixTriboHeat(LAMMPS *lmp, int narg, char **arg) :
 
 FixTriboHeat::~FixTriboHeat()
 {
-  if (modify->nfix && modify->get_fix_by_id(propid)) modify->delete_fix(propid);
+  if (own_state && modify->nfix && modify->get_fix_by_id(propid)) modify->delete_fix(propid);
 }
 
 /* ----------------------------------------------------------------------
@@ -91,6 +91,7 @@ FixTriboHeat::~FixTriboHeat()
 void FixTriboHeat::post_constructor()
 {
   if (!modify->get_fix_by_id(propid)) {
+    own_state = 1;
     own_temperature = atom->temperature_flag ? 0 : 1;
     TriboSPHUtil::add_property_fix(lmp, propid,
                                    own_temperature ? "temperature d_tribo_dtemp_prev ghost yes"

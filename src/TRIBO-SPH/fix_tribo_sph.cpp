@@ -26,9 +26,11 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
-static constexpr char STATE_PROPS[] = "d_tribo_rho d_tribo_e d2_tribo_s 6 d_tribo_drho_prev "
-                                      "d_tribo_de_prev d2_tribo_ds_prev 6 d2_tribo_f_prev 3 "
-                                      "ghost no";
+// the state goes into data files; the rates of the last step only into restart files
+// (a data file starts a new run, whose setup computes them; and read_data's lines are short)
+static constexpr char STATE_PROPS[] = "d_tribo_rho d_tribo_e d2_tribo_s 6 ghost no";
+static constexpr char RATE_PROPS[] = "d_tribo_drho_prev d_tribo_de_prev d2_tribo_ds_prev 6 "
+                                     "d2_tribo_f_prev 3 ghost no writedata no";
 
 /* ---------------------------------------------------------------------- */
 
@@ -60,13 +62,16 @@ FixTriboSPH::FixTriboSPH(LAMMPS *lmp, int narg, char **arg) :
   extvector = 1;
   extlist = new int[2]{1, 0};
   propid = std::string(id) + "_STATE";
+  rateid = std::string(id) + "_RATES";
 }
 
 /* ---------------------------------------------------------------------- */
 
 FixTriboSPH::~FixTriboSPH()
 {
-  if (modify->nfix && modify->get_fix_by_id(propid)) modify->delete_fix(propid);
+  // only the property fixes this fix created; one the user declared (for read_data) stays
+  for (const auto &fixid : created)
+    if (modify->nfix && modify->get_fix_by_id(fixid)) modify->delete_fix(fixid);
 }
 
 /* ----------------------------------------------------------------------
@@ -76,7 +81,11 @@ FixTriboSPH::~FixTriboSPH()
 
 void FixTriboSPH::post_constructor()
 {
-  TriboSPHUtil::add_property_fix(lmp, propid, STATE_PROPS);
+  for (const auto &p : {std::make_pair(propid, STATE_PROPS), std::make_pair(rateid, RATE_PROPS)})
+    if (!modify->get_fix_by_id(p.first)) {
+      TriboSPHUtil::add_property_fix(lmp, p.first, p.second);
+      created.push_back(p.first);
+    }
   find_state();
 }
 

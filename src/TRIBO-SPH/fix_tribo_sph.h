@@ -14,6 +14,8 @@ FixStyle(tribo/sph,FixTriboSPH);
 
 #include "fix.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class PairTriboSPH;
@@ -46,7 +48,8 @@ class FixTriboSPH : public Fix {
   int have_prev;    // the rates of the last step are stored (they travel in restart files)
   int irho, ie, is, idrho0, ide0, ids0, if0;
   PairTriboSPH *pair;
-  std::string propid;
+  std::string propid, rateid;
+  std::vector<std::string> created;
 
   void find_state();
   void store_rates();

@@ -677,7 +677,6 @@ void PairTriboSPH::write_data_all(FILE *fp)
 {
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
-      if (!setflag[i][j] && i != j) continue;
       if (i == j)
         fprintf(fp, "%d %d %.15g %.15g %.15g\n", i, j, rho0[i], bulk[i], shear[i]);
       else
