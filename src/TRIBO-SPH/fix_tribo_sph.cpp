@@ -15,6 +15,7 @@
 #include "comm.h"
 #include "error.h"
 #include "force.h"
+#include "group.h"
 #include "modify.h"
 #include "pair_tribo_sph.h"
 #include "tribo_sph_util.h"
@@ -145,7 +146,10 @@ void FixTriboSPH::init()
 void FixTriboSPH::setup(int /*vflag*/)
 {
   const double dtcfl = cfl_estimate();
-  if (comm->me == 0) {
+  if (comm->me == 0 && dtcfl >= 1.0e300) {
+    utils::logmesg(lmp, "Fix tribo/sph: no atoms to integrate in group {}; no CFL estimate\n",
+                   group->names[igroup]);
+  } else if (comm->me == 0) {
     utils::logmesg(lmp, "Fix tribo/sph: CFL estimate of the stable time step {:.6g} (courant {}), "
                         "time step {:.6g}\n", dtcfl, courant, update->dt);
     if (update->dt > dtcfl)
