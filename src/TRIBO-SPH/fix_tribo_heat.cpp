@@ -17,6 +17,7 @@
 #include "force.h"
 #include "group.h"
 #include "modify.h"
+#include "pair_tribo_interface.h"
 #include "pair_tribo_sph.h"
 #include "tribo_sph_util.h"
 #include "update.h"
@@ -31,7 +32,7 @@ using namespace FixConst;
 
 FixTriboHeat::FixTriboHeat(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), dtv(0.0), have_prev(0), idtemp0(-1), own_temperature(0), own_state(0), held_heat(0.0),
-    held_rate_prev(0.0), pair(nullptr)
+    held_rate_prev(0.0), pair(nullptr), iface(nullptr)
 {
   if (narg < 4) utils::missing_cmd_args(FLERR, "fix tribo/heat", error);
   if (!modify->get_fix_by_style("^tribo/heat$").empty())
@@ -68,10 +69,10 @@ FixTriboHeat::FixTriboHeat(LAMMPS *lmp, int narg, char **arg) :
 
   table.read(lmp, file, mode);
 
-  time_integrate = 1;
+  // integrates the temperature only, so time_integrate stays 0 (positions belong to tribo/sph)
   restart_global = 1;
   vector_flag = 1;
-  size_vector = 2;
+  size_vector = 3;
   global_freq = 1;
   extvector = 1;
   propid = std::string(id) + "_STATE";
@@ -114,6 +115,8 @@ void FixTriboHeat::init()
   idtemp0 = TriboSPHUtil::custom_index(lmp, "tribo_dtemp_prev", 0);
   pair = dynamic_cast<PairTriboSPH *>(force->pair_match("^tribo/sph$", 0, 0));
   if (!pair) error->all(FLERR, "Fix tribo/heat needs pair style tribo/sph (alone or in a hybrid)");
+  // friction heat and contact conduction, if the scene has interface springs
+  iface = dynamic_cast<PairTriboInterface *>(force->pair_match("^tribo/interface$", 0, 0));
   if (modify->get_fix_by_style("^tribo/sph$").empty())
     error->all(FLERR, "Fix tribo/heat needs fix tribo/sph");
   for (auto &h : holds) {
@@ -174,12 +177,11 @@ void FixTriboHeat::final_integrate()
 {
   double *temp = atom->temperature;
   const double *dtemp0 = atom->dvector[idtemp0];
-  const double *dedt = pair->energy_rate();
   const int *mask = atom->mask;
   const double dth = 0.5 * dtv;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit) || held_temperature(i) > 0.0) continue;
-    const double rate = dedt[i] / table.heat_capacity(temp[i]);
+    const double rate = heating(i) / table.heat_capacity(temp[i]);
     temp[i] += dth * (rate - dtemp0[i]);
   }
   const double power = held_power();
@@ -197,11 +199,22 @@ void FixTriboHeat::store_rates()
 {
   const double *temp = atom->temperature;
   double *dtemp0 = atom->dvector[idtemp0];
-  const double *dedt = pair->energy_rate();
   for (int i = 0; i < atom->nlocal; i++) {
     const bool free = (atom->mask[i] & groupbit) && held_temperature(i) == 0.0;
-    dtemp0[i] = free ? dedt[i] / table.heat_capacity(temp[i]) : 0.0;
+    dtemp0[i] = free ? heating(i) / table.heat_capacity(temp[i]) : 0.0;
   }
+}
+
+/* ----------------------------------------------------------------------
+   specific heating power of local atom i: du/dt of the SPH solid plus the friction heat and
+   contact conduction of the interface springs
+------------------------------------------------------------------------- */
+
+double FixTriboHeat::heating(int i) const
+{
+  double q = pair->energy_rate()[i];
+  if (iface) q += iface->heat_power()[i] / (atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]]);
+  return q;
 }
 
 /* ----------------------------------------------------------------------
@@ -211,14 +224,13 @@ void FixTriboHeat::store_rates()
 double FixTriboHeat::held_power()
 {
   if (holds.empty()) return 0.0;
-  const double *dedt = pair->energy_rate();
   const double *rmass = atom->rmass;
   const double *mass = atom->mass;
   const int *type = atom->type;
   double mine = 0.0, all;
   for (int i = 0; i < atom->nlocal; i++)
     if ((atom->mask[i] & groupbit) && held_temperature(i) > 0.0)
-      mine -= (rmass ? rmass[i] : mass[type[i]]) * dedt[i];
+      mine -= (rmass ? rmass[i] : mass[type[i]]) * heating(i);
   MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_SUM, world);
   return all;
 }
@@ -254,11 +266,13 @@ void FixTriboHeat::reset_dt()
 /* ----------------------------------------------------------------------
    0: thermal energy sum m H(T) of the group (H = integral of C_p from the table's lowest T)
    1: heat put in by held groups so far
+   2: friction heat so far (pair tribo/interface; 0 without it)
 ------------------------------------------------------------------------- */
 
 double FixTriboHeat::compute_vector(int n)
 {
   if (n == 1) return held_heat;
+  if (n == 2) return iface ? iface->friction_heat() : 0.0;
   const double *temp = atom->temperature;
   const double *rmass = atom->rmass;
   const double *mass = atom->mass;

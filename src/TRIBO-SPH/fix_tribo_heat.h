@@ -20,6 +20,7 @@ FixStyle(tribo/heat,FixTriboHeat);
 namespace LAMMPS_NS {
 
 class PairTriboSPH;
+class PairTriboInterface;
 
 class FixTriboHeat : public Fix {
  public:
@@ -59,8 +60,10 @@ class FixTriboHeat : public Fix {
   double held_rate_prev;     // held power of the last step, for the trapezoidal sum
 
   PairTriboSPH *pair;
+  PairTriboInterface *iface;
 
   double held_temperature(int i) const;
+  double heating(int i) const;
   double held_power();
   void store_rates();
   void check_state();

@@ -696,6 +696,7 @@ void *PairTriboSPH::extract(const char *name, int &dim)
   dim = 0;
   if (strcmp(name, "kcut") == 0) return (void *) &kcut;
   if (strcmp(name, "eta") == 0) return (void *) &eta;
+  if (strcmp(name, "eps") == 0) return (void *) &eps;
   return nullptr;
 }
 

@@ -11,8 +11,13 @@
 #include "lammps.h"
 #include "version.h"
 
+#include "compute_tribo_friction.h"
+#include "compute_tribo_temp.h"
+#include "fix_tribo_damp.h"
 #include "fix_tribo_heat.h"
+#include "fix_tribo_pt.h"
 #include "fix_tribo_sph.h"
+#include "pair_tribo_interface.h"
 #include "pair_tribo_sph.h"
 
 #include <cstring>
@@ -29,15 +34,21 @@ static Pair *pair_tribo_sph_creator(LAMMPS *lmp)
   return new PairTriboSPH(lmp);
 }
 
-static Fix *fix_tribo_sph_creator(LAMMPS *lmp, int argc, char **argv)
+static Pair *pair_tribo_interface_creator(LAMMPS *lmp)
 {
-  return new FixTriboSPH(lmp, argc, argv);
+  return new PairTriboInterface(lmp);
 }
 
-static Fix *fix_tribo_heat_creator(LAMMPS *lmp, int argc, char **argv)
+template <class T> static Fix *fix_creator(LAMMPS *lmp, int argc, char **argv)
 {
-  return new FixTriboHeat(lmp, argc, argv);
+  return new T(lmp, argc, argv);
 }
+
+template <class T> static Compute *compute_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new T(lmp, argc, argv);
+}
+
 
 extern "C" void lammpsplugin_init(void *lmpptr, void *handle, void *regfunc)
 {
@@ -69,12 +80,42 @@ extern "C" void lammpsplugin_init(void *lmpptr, void *handle, void *regfunc)
   plugin.style = "fix";
   plugin.name = "tribo/sph";
   plugin.info = "second-order integrator of x, v, density, energy and stress of SPH solids";
-  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_tribo_sph_creator;
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_creator<FixTriboSPH>;
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "fix";
   plugin.name = "tribo/heat";
   plugin.info = "temperature of SPH solids with tabulated kappa(T) and Cp(T)";
-  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_tribo_heat_creator;
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_creator<FixTriboHeat>;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "pair";
+  plugin.name = "tribo/interface";
+  plugin.info = "anisotropic interface springs with friction heat";
+  plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_tribo_interface_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "fix";
+  plugin.name = "tribo/pt";
+  plugin.info = "Prandtl-Tomlinson springs to anchors moving at constant velocity";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_creator<FixTriboPT>;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "fix";
+  plugin.name = "tribo/damp";
+  plugin.info = "dissipation -m gamma (v - V_dis)";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_creator<FixTriboDamp>;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "compute";
+  plugin.name = "tribo/friction";
+  plugin.info = "friction coefficient from spring and interface forces";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_creator<ComputeTriboFriction>;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "compute";
+  plugin.name = "tribo/temp";
+  plugin.info = "mean temperature of a list of groups";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_creator<ComputeTriboTemp>;
   (*register_plugin)(&plugin, lmp);
 }

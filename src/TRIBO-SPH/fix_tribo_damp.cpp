@@ -1,0 +1,112 @@
+/* ----------------------------------------------------------------------
+   TRIBO-SPH: smoothed particle hydrodynamics for sliding friction and friction heat.
+   Distributed under the GNU General Public License version 2, like LAMMPS.
+
+   Langevin-like dissipation without noise, eq. (4) of Le Van Sang et al.:
+     F_i = -m_i gamma (v_i - V_dis)
+   with V_dis the velocity the group relaxes to (the slider's V, or 0 for the substrate).
+------------------------------------------------------------------------- */
+
+#include "fix_tribo_damp.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "update.h"
+
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+/* ---------------------------------------------------------------------- */
+
+FixTriboDamp::FixTriboDamp(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), gamma(0.0), vdis{0.0, 0.0, 0.0}, removed(0.0), power_prev(0.0)
+{
+  if (narg < 4) utils::missing_cmd_args(FLERR, "fix tribo/damp", error);
+  gamma = utils::numeric(FLERR, arg[3], false, lmp);
+  if (gamma < 0.0) error->all(FLERR, "Fix tribo/damp gamma must be >= 0 (1/time), got {}", gamma);
+  int iarg = 4;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "vel") == 0) {
+      if (iarg + 4 > narg) utils::missing_cmd_args(FLERR, "fix tribo/damp vel", error);
+      for (int k = 0; k < 3; k++) vdis[k] = utils::numeric(FLERR, arg[iarg + 1 + k], false, lmp);
+      iarg += 4;
+    } else
+      error->all(FLERR, "Unknown fix tribo/damp keyword '{}'", arg[iarg]);
+  }
+  scalar_flag = 1;
+  global_freq = 1;
+  extscalar = 1;
+  restart_global = 1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixTriboDamp::setmask()
+{
+  return POST_FORCE;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixTriboDamp::setup(int vflag)
+{
+  post_force(vflag);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixTriboDamp::post_force(int /*vflag*/)
+{
+  double **v = atom->v;
+  double **f = atom->f;
+  const int *mask = atom->mask;
+  const double *rmass = atom->rmass;
+  const double *mass = atom->mass;
+  const int *type = atom->type;
+  double mine = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double mg = gamma * (rmass ? rmass[i] : mass[type[i]]);
+    for (int k = 0; k < 3; k++) {
+      const double fk = -mg * (v[i][k] - vdis[k]);
+      f[i][k] += fk;
+      mine -= fk * v[i][k];
+    }
+  }
+  // energy removed from the system so far, trapezoidal in time, once per step
+  double power;
+  MPI_Allreduce(&mine, &power, 1, MPI_DOUBLE, MPI_SUM, world);
+  if (!update->setupflag) removed += 0.5 * update->dt * (power + power_prev);
+  power_prev = power;
+}
+
+/* ----------------------------------------------------------------------
+   energy removed so far (work of the damping force, negated)
+------------------------------------------------------------------------- */
+
+double FixTriboDamp::compute_scalar()
+{
+  return removed;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixTriboDamp::write_restart(FILE *fp)
+{
+  if (comm->me == 0) {
+    const double list[2] = {removed, power_prev};
+    const int size = sizeof(list);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(list, sizeof(double), 2, fp);
+  }
+}
+
+void FixTriboDamp::restart(char *buf)
+{
+  const auto *list = (double *) buf;
+  removed = list[0];
+  power_prev = list[1];
+}

@@ -1,0 +1,37 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   TRIBO-SPH: smoothed particle hydrodynamics for sliding friction and friction heat.
+   Distributed under the GNU General Public License version 2, like LAMMPS.
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(tribo/damp,FixTriboDamp);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_TRIBO_DAMP_H
+#define LMP_FIX_TRIBO_DAMP_H
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixTriboDamp : public Fix {
+ public:
+  FixTriboDamp(class LAMMPS *, int, char **);
+  int setmask() override;
+  void setup(int) override;
+  void post_force(int) override;
+  double compute_scalar() override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+
+ protected:
+  double gamma, vdis[3];
+  double removed, power_prev;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

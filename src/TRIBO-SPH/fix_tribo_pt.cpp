@@ -1,0 +1,237 @@
+/* ----------------------------------------------------------------------
+   TRIBO-SPH: smoothed particle hydrodynamics for sliding friction and friction heat.
+   Distributed under the GNU General Public License version 2, like LAMMPS.
+
+   Prandtl-Tomlinson drive, eq. (5) of Le Van Sang et al.: every atom of the group is tied by a
+   spring K to its own anchor, which starts at the atom's position when the fix is defined and
+   moves with the constant velocity V d:  F_i = K (x0_i + V t d - x_i).
+------------------------------------------------------------------------- */
+
+#include "fix_tribo_pt.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "memory.h"
+#include "modify.h"
+#include "tribo_sph_util.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+/* ---------------------------------------------------------------------- */
+
+FixTriboPT::FixTriboPT(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), kspring(-1.0), speed(0.0), dir{1.0, 0.0, 0.0}, tdef(0.0),
+    espring_local(0.0), fsum_local{0.0, 0.0, 0.0}, work(0.0), power_prev(0.0), ianchor(-1),
+    nmax(0), fspr(nullptr)
+{
+  double kv = -1.0;
+  int iarg = 3;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "k") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix tribo/pt k", error);
+      kspring = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (kspring <= 0.0) error->all(FLERR, "Fix tribo/pt k must be > 0, got {}", kspring);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "kv") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix tribo/pt kv", error);
+      kv = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (kv <= 0.0) error->all(FLERR, "Fix tribo/pt kv must be > 0, got {}", kv);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "v") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix tribo/pt v", error);
+      speed = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (speed < 0.0)
+        error->all(FLERR, "Fix tribo/pt v must be >= 0 (use dir for the direction), got {}", speed);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "dir") == 0) {
+      if (iarg + 4 > narg) utils::missing_cmd_args(FLERR, "fix tribo/pt dir", error);
+      for (int k = 0; k < 3; k++) dir[k] = utils::numeric(FLERR, arg[iarg + 1 + k], false, lmp);
+      const double len = sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
+      if (len == 0.0) error->all(FLERR, "Fix tribo/pt dir must not be the zero vector");
+      for (double &d : dir) d /= len;
+      iarg += 4;
+    } else
+      error->all(FLERR, "Unknown fix tribo/pt keyword '{}'", arg[iarg]);
+  }
+  if ((kspring > 0.0) == (kv > 0.0))
+    error->all(FLERR, "Fix tribo/pt needs exactly one of k (spring constant) and kv (K V held "
+                      "constant)");
+  if (kv > 0.0) {
+    if (speed <= 0.0) error->all(FLERR, "Fix tribo/pt kv needs a sliding speed v > 0");
+    kspring = kv / speed;
+  }
+
+  scalar_flag = 1;
+  vector_flag = 1;
+  size_vector = 5;
+  global_freq = 1;
+  extscalar = 1;
+  extvector = 1;
+  energy_global_flag = 1;
+  virial_global_flag = virial_peratom_flag = 1;
+  peratom_flag = 1;
+  size_peratom_cols = 3;
+  peratom_freq = 1;
+  restart_global = 1;
+  tdef = now();
+  propid = std::string(id) + "_ANCHOR";
+  anchorname = std::string("tribo_anchor_") + id;
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixTriboPT::~FixTriboPT()
+{
+  memory->destroy(fspr);
+  if (modify->nfix && modify->get_fix_by_id(propid)) modify->delete_fix(propid);
+}
+
+/* ----------------------------------------------------------------------
+   anchors live in a fix property/atom: they migrate with the atoms and are in restart files
+------------------------------------------------------------------------- */
+
+void FixTriboPT::post_constructor()
+{
+  const bool fresh = !modify->get_fix_by_id(propid);
+  TriboSPHUtil::add_property_fix(lmp, propid, "d2_" + anchorname + " 3 ghost no");
+  ianchor = TriboSPHUtil::custom_index(lmp, anchorname.c_str(), 3);
+  if (!fresh) return;    // restored from a restart file
+  double **anchor = atom->darray[ianchor];
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & groupbit) domain->unmap(atom->x[i], atom->image[i], anchor[i]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixTriboPT::setmask()
+{
+  return POST_FORCE;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixTriboPT::now() const
+{
+  return update->atime + (double) (update->ntimestep - update->atimestep) * update->dt;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixTriboPT::init()
+{
+  ianchor = TriboSPHUtil::custom_index(lmp, anchorname.c_str(), 3);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixTriboPT::setup(int vflag)
+{
+  post_force(vflag);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixTriboPT::post_force(int vflag)
+{
+  v_init(vflag);
+  if (atom->nmax > nmax) {
+    nmax = atom->nmax;
+    memory->destroy(fspr);
+    memory->create(fspr, nmax, 3, "tribo/pt:fspr");
+    array_atom = fspr;
+  }
+  double **x = atom->x;
+  double **f = atom->f;
+  const int *mask = atom->mask;
+  const imageint *image = atom->image;
+  double **anchor = atom->darray[ianchor];
+  const double t = now() - tdef;
+  const double shift[3] = {speed * t * dir[0], speed * t * dir[1], speed * t * dir[2]};
+
+  espring_local = 0.0;
+  fsum_local[0] = fsum_local[1] = fsum_local[2] = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) {
+      fspr[i][0] = fspr[i][1] = fspr[i][2] = 0.0;
+      continue;
+    }
+    double xu[3];
+    domain->unmap(x[i], image[i], xu);
+    double d[3];
+    for (int k = 0; k < 3; k++) {
+      d[k] = anchor[i][k] + shift[k] - xu[k];
+      fspr[i][k] = kspring * d[k];
+      f[i][k] += fspr[i][k];
+      fsum_local[k] += fspr[i][k];
+    }
+    espring_local += 0.5 * kspring * (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    if (evflag) {
+      double v[6] = {fspr[i][0] * xu[0], fspr[i][1] * xu[1], fspr[i][2] * xu[2],
+                           fspr[i][0] * xu[1], fspr[i][0] * xu[2], fspr[i][1] * xu[2]};
+      v_tally(i, v);
+    }
+  }
+
+  // work of the moving anchors, trapezoidal in time, once per step
+  double fsum[3];
+  MPI_Allreduce(fsum_local, fsum, 3, MPI_DOUBLE, MPI_SUM, world);
+  const double power = speed * (fsum[0] * dir[0] + fsum[1] * dir[1] + fsum[2] * dir[2]);
+  if (!update->setupflag) work += 0.5 * update->dt * (power + power_prev);
+  power_prev = power;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixTriboPT::compute_scalar()
+{
+  double all;
+  MPI_Allreduce(&espring_local, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  return all;
+}
+
+/* ----------------------------------------------------------------------
+   1-3: total spring force, 4: spring energy, 5: work done by the moving anchors
+------------------------------------------------------------------------- */
+
+double FixTriboPT::compute_vector(int n)
+{
+  if (n == 4) return work;
+  if (n == 3) return compute_scalar();
+  double all;
+  MPI_Allreduce(&fsum_local[n], &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  return all;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixTriboPT::write_restart(FILE *fp)
+{
+  if (comm->me == 0) {
+    const double list[3] = {tdef, work, power_prev};
+    const int size = sizeof(list);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(list, sizeof(double), 3, fp);
+  }
+}
+
+void FixTriboPT::restart(char *buf)
+{
+  const auto *list = (double *) buf;
+  tdef = list[0];
+  work = list[1];
+  power_prev = list[2];
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixTriboPT::memory_usage()
+{
+  return (double) nmax * 3 * sizeof(double);
+}

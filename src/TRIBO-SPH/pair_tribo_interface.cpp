@@ -1,0 +1,543 @@
+/* ----------------------------------------------------------------------
+   TRIBO-SPH: smoothed particle hydrodynamics for sliding friction and friction heat.
+   Distributed under the GNU General Public License version 2, like LAMMPS.
+
+   Anisotropic interface springs between slider and substrate, eq. (6) of Le Van Sang et al.:
+     F_i^a = -k_a (r - r0) r^a / r   for r < r0,  a = x, y, z
+   The force has no potential.  The work it does on the relative motion of a pair,
+   q = -F_i . v_ij, becomes friction heat (or, with 'heat slip', only the positive part of
+   the tangential power), shared half and half by the two atoms.
+------------------------------------------------------------------------- */
+
+#include "pair_tribo_interface.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "fix_tribo_heat.h"
+#include "fix_tribo_sph.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "pair_tribo_sph.h"
+#include "tribo_sph_kernel.h"
+#include "tribo_sph_physics.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+
+/* ---------------------------------------------------------------------- */
+
+PairTriboInterface::PairTriboInterface(LAMMPS *lmp) :
+    Pair(lmp), heat_rule(HEAT_WORK), conduction_flag(0), kx(nullptr), ky(nullptr), kz(nullptr),
+    r0(nullptr), cut(nullptr), nmax(0), fint(nullptr), qint(nullptr), ncontact(nullptr),
+    qtotal(0.0), qpower_prev(0.0), cond_on(0), sph(nullptr), fix_sph(nullptr), fix_heat(nullptr)
+{
+  restartinfo = 1;
+  writedata = 1;
+  // single() is a central force: it exists for isotropic springs only, and reports no energy
+  no_virial_fdotr_compute = 1;
+  comm_forward = 2;
+  comm_reverse = 5;
+  // compute pair tribo/interface: [1] friction power, [2] friction heat so far
+  nextra = 2;
+  pvector = new double[nextra];
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairTriboInterface::~PairTriboInterface()
+{
+  if (copymode) return;
+  delete[] pvector;
+  memory->destroy(fint);
+  memory->destroy(qint);
+  memory->destroy(ncontact);
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(kx);
+    memory->destroy(ky);
+    memory->destroy(kz);
+    memory->destroy(r0);
+    memory->destroy(cut);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairTriboInterface::allocate()
+{
+  allocated = 1;
+  const int np1 = atom->ntypes + 1;
+  memory->create(setflag, np1, np1, "pair:setflag");
+  for (int i = 1; i < np1; i++)
+    for (int j = i; j < np1; j++) setflag[i][j] = 0;
+  memory->create(cutsq, np1, np1, "pair:cutsq");
+  memory->create(kx, np1, np1, "pair:kx");
+  memory->create(ky, np1, np1, "pair:ky");
+  memory->create(kz, np1, np1, "pair:kz");
+  memory->create(r0, np1, np1, "pair:r0");
+  memory->create(cut, np1, np1, "pair:cut");
+}
+
+/* ----------------------------------------------------------------------
+   pair_style tribo/interface [heat work|slip|none] [conduction yes|no]
+------------------------------------------------------------------------- */
+
+void PairTriboInterface::settings(int narg, char **arg)
+{
+  int iarg = 0;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "heat") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style tribo/interface heat", error);
+      if (strcmp(arg[iarg + 1], "work") == 0)
+        heat_rule = HEAT_WORK;
+      else if (strcmp(arg[iarg + 1], "slip") == 0)
+        heat_rule = HEAT_SLIP;
+      else if (strcmp(arg[iarg + 1], "none") == 0)
+        heat_rule = HEAT_NONE;
+      else
+        error->all(FLERR, "Pair style tribo/interface heat must be 'work', 'slip' or 'none', got '{}'",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "conduction") == 0) {
+      if (iarg + 2 > narg)
+        utils::missing_cmd_args(FLERR, "pair_style tribo/interface conduction", error);
+      conduction_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else
+      error->all(FLERR, "Unknown pair style tribo/interface keyword '{}'", arg[iarg]);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J kx ky kz r0
+------------------------------------------------------------------------- */
+
+void PairTriboInterface::coeff(int narg, char **arg)
+{
+  if (narg != 6)
+    error->all(FLERR, "Pair coeff tribo/interface takes 'I J kx ky kz r0', got {} arguments", narg);
+  if (!allocated) allocate();
+
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+  const double kx_one = utils::numeric(FLERR, arg[2], false, lmp);
+  const double ky_one = utils::numeric(FLERR, arg[3], false, lmp);
+  const double kz_one = utils::numeric(FLERR, arg[4], false, lmp);
+  const double r0_one = utils::numeric(FLERR, arg[5], false, lmp);
+  if (kx_one < 0.0 || ky_one < 0.0 || kz_one < 0.0)
+    error->all(FLERR, "Pair coeff tribo/interface stiffnesses kx ky kz must be >= 0, got {} {} {}",
+               kx_one, ky_one, kz_one);
+  if (r0_one <= 0.0)
+    error->all(FLERR, "Pair coeff tribo/interface cutoff r0 must be > 0, got {}", r0_one);
+
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++)
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      kx[i][j] = kx_one;
+      ky[i][j] = ky_one;
+      kz[i][j] = kz_one;
+      r0[i][j] = r0_one;
+      setflag[i][j] = 1;
+      count++;
+    }
+  if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients (tribo/interface)");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairTriboInterface::init_style()
+{
+  if (!comm->ghost_velocity && heat_rule != HEAT_NONE)
+    error->all(FLERR, "Pair style tribo/interface needs the velocities of ghost atoms for the "
+                      "friction heat: use 'comm_modify vel yes' (or 'heat none')");
+
+  sph = dynamic_cast<PairTriboSPH *>(force->pair_match("^tribo/sph$", 0, 0));
+  auto heatfixes = modify->get_fix_by_style("^tribo/heat$");
+  fix_heat = heatfixes.empty() ? nullptr : dynamic_cast<FixTriboHeat *>(heatfixes[0]);
+  auto sphfixes = modify->get_fix_by_style("^tribo/sph$");
+  fix_sph = sphfixes.empty() ? nullptr : dynamic_cast<FixTriboSPH *>(sphfixes[0]);
+  cond_on = 0;
+  if (conduction_flag) {
+    if (!sph || !fix_sph || !fix_heat)
+      error->all(FLERR, "Pair style tribo/interface conduction yes needs pair style tribo/sph, "
+                        "fix tribo/sph and fix tribo/heat");
+    cond_on = 1;
+  }
+  neighbor->add_request(this);
+}
+
+/* ----------------------------------------------------------------------
+   springs act within r0; contact conduction (optional) within the SPH kernel's range
+------------------------------------------------------------------------- */
+
+double PairTriboInterface::init_one(int i, int j)
+{
+  if (setflag[i][j] == 0)
+    error->all(FLERR, "Pair style tribo/interface: coefficients for types {} {} are not set "
+                      "(no mixing: the springs exist only where you ask for them)", i, j);
+  cut[i][j] = r0[i][j];
+  if (cond_on) {
+    int dim;
+    const double kcut = *(double *) sph->extract("kcut", dim);
+    const double hmax = MAX(sph->hlimit(i), sph->hlimit(j));
+    cut[i][j] = MAX(cut[i][j], kcut * hmax);
+  }
+  kx[j][i] = kx[i][j];
+  ky[j][i] = ky[i][j];
+  kz[j][i] = kz[i][j];
+  r0[j][i] = r0[i][j];
+  cut[j][i] = cut[i][j];
+  return cut[i][j];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairTriboInterface::grow_scratch()
+{
+  if (atom->nmax <= nmax) return;
+  nmax = atom->nmax;
+  memory->destroy(fint);
+  memory->destroy(qint);
+  memory->destroy(ncontact);
+  memory->create(fint, nmax, 3, "tribo/interface:fint");
+  memory->create(qint, nmax, "tribo/interface:qint");
+  memory->create(ncontact, nmax, "tribo/interface:ncontact");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairTriboInterface::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  grow_scratch();
+  if (cond_on) comm->forward_comm(this);
+
+  const int nall = atom->nlocal + atom->nghost;
+  const int nzero = force->newton_pair ? nall : atom->nlocal;
+  for (int i = 0; i < nzero; i++) {
+    fint[i][0] = fint[i][1] = fint[i][2] = 0.0;
+    qint[i] = ncontact[i] = 0.0;
+  }
+
+  const int key = (evflag ? 16 : 0) | (force->newton_pair ? 8 : 0) | (heat_rule << 1) | cond_on;
+  double power = 0.0;
+  switch (key) {
+    case 0: power = eval<0, 0, HEAT_WORK, 0>(); break;
+    case 1: power = eval<0, 0, HEAT_WORK, 1>(); break;
+    case 2: power = eval<0, 0, HEAT_SLIP, 0>(); break;
+    case 3: power = eval<0, 0, HEAT_SLIP, 1>(); break;
+    case 4: power = eval<0, 0, HEAT_NONE, 0>(); break;
+    case 5: power = eval<0, 0, HEAT_NONE, 1>(); break;
+    case 8: power = eval<0, 1, HEAT_WORK, 0>(); break;
+    case 9: power = eval<0, 1, HEAT_WORK, 1>(); break;
+    case 10: power = eval<0, 1, HEAT_SLIP, 0>(); break;
+    case 11: power = eval<0, 1, HEAT_SLIP, 1>(); break;
+    case 12: power = eval<0, 1, HEAT_NONE, 0>(); break;
+    case 13: power = eval<0, 1, HEAT_NONE, 1>(); break;
+    case 16: power = eval<1, 0, HEAT_WORK, 0>(); break;
+    case 17: power = eval<1, 0, HEAT_WORK, 1>(); break;
+    case 18: power = eval<1, 0, HEAT_SLIP, 0>(); break;
+    case 19: power = eval<1, 0, HEAT_SLIP, 1>(); break;
+    case 20: power = eval<1, 0, HEAT_NONE, 0>(); break;
+    case 21: power = eval<1, 0, HEAT_NONE, 1>(); break;
+    case 24: power = eval<1, 1, HEAT_WORK, 0>(); break;
+    case 25: power = eval<1, 1, HEAT_WORK, 1>(); break;
+    case 26: power = eval<1, 1, HEAT_SLIP, 0>(); break;
+    case 27: power = eval<1, 1, HEAT_SLIP, 1>(); break;
+    case 28: power = eval<1, 1, HEAT_NONE, 0>(); break;
+    default: power = eval<1, 1, HEAT_NONE, 1>(); break;
+  }
+  if (force->newton_pair) comm->reverse_comm(this);
+
+  // running total of the friction heat: trapezoidal in time, once per step (not at setup)
+  double all;
+  MPI_Allreduce(&power, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  if (!update->setupflag) qtotal += 0.5 * update->dt * (all + qpower_prev);
+  qpower_prev = all;
+  // compute pair sums pvector over the ranks
+  pvector[0] = power;
+  pvector[1] = (comm->me == 0) ? qtotal : 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   returns the friction power of the pairs owned here
+------------------------------------------------------------------------- */
+
+template <int EVFLAG, int NEWTON, int RULE, int COND> double PairTriboInterface::eval()
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  const double *rho = COND ? fix_sph->density() : nullptr;
+  const double *temp = atom->temperature;
+  double kcut = 0.0, eps = 0.0;
+  if (COND) {
+    int dim;
+    kcut = *(double *) sph->extract("kcut", dim);
+    eps = *(double *) sph->extract("eps", dim);
+  }
+  double power = 0.0;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const int jtype = type[j];
+      const double dx[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+      const double rsq = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+      const bool jown = NEWTON || j < nlocal;
+      const double share = jown ? 1.0 : 0.5;
+
+      const double rc = r0[itype][jtype];
+      if (rsq < rc * rc && rsq > 0.0) {
+        const double r = sqrt(rsq);
+        const double s = (rc - r) / r;    // -(r - r0)/r > 0: the springs push apart
+        const double fx = kx[itype][jtype] * s * dx[0];
+        const double fy = ky[itype][jtype] * s * dx[1];
+        const double fz = kz[itype][jtype] * s * dx[2];
+        f[i][0] += fx;
+        f[i][1] += fy;
+        f[i][2] += fz;
+        fint[i][0] += fx;
+        fint[i][1] += fy;
+        fint[i][2] += fz;
+        ncontact[i] += 1.0;
+        if (jown) {
+          f[j][0] -= fx;
+          f[j][1] -= fy;
+          f[j][2] -= fz;
+          fint[j][0] -= fx;
+          fint[j][1] -= fy;
+          fint[j][2] -= fz;
+          ncontact[j] += 1.0;
+        }
+        if (RULE != HEAT_NONE) {
+          const double dvx = v[i][0] - v[j][0], dvy = v[i][1] - v[j][1], dvz = v[i][2] - v[j][2];
+          double q;
+          if (RULE == HEAT_WORK)
+            q = -(fx * dvx + fy * dvy + fz * dvz);
+          else
+            q = MAX(0.0, -(fx * dvx + fy * dvy));
+          qint[i] += 0.5 * q;
+          if (jown) qint[j] += 0.5 * q;
+          power += share * q;
+        }
+        if (EVFLAG) ev_tally_xyz(i, j, nlocal, NEWTON, 0.0, 0.0, fx, fy, fz, dx[0], dx[1], dx[2]);
+      }
+
+      if (COND) {
+        const double hij = 0.5 * (sph->smoothing_length_of(i) + sph->smoothing_length_of(j));
+        if (rsq < kcut * kcut * hij * hij) {
+          const double mi = atom->rmass ? atom->rmass[i] : atom->mass[itype];
+          const double mj = atom->rmass ? atom->rmass[j] : atom->mass[jtype];
+          const double fk = TriboSPH::kernel_f(rsq, hij);
+          const double kk = TriboSPH::pair_conductivity(fix_heat->conductivity(temp[i]),
+                                                        fix_heat->conductivity(temp[j]));
+          const double q = TriboSPH::conduction_rate(kk, temp[i] - temp[j], fk, rsq, hij, rho[i],
+                                                     rho[j], eps);
+          qint[i] += mi * mj * q;
+          if (jown) qint[j] -= mi * mj * q;
+        }
+      }
+    }
+  }
+  return power;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int PairTriboInterface::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
+                                          int * /*pbc*/)
+{
+  const double *rho = fix_sph->density();
+  const double *temp = atom->temperature;
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    buf[m++] = rho[list[k]];
+    buf[m++] = temp[list[k]];
+  }
+  return m;
+}
+
+void PairTriboInterface::unpack_forward_comm(int n, int first, double *buf)
+{
+  double *rho = fix_sph->density();
+  double *temp = atom->temperature;
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    rho[i] = buf[m++];
+    temp[i] = buf[m++];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+int PairTriboInterface::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    buf[m++] = fint[i][0];
+    buf[m++] = fint[i][1];
+    buf[m++] = fint[i][2];
+    buf[m++] = qint[i];
+    buf[m++] = ncontact[i];
+  }
+  return m;
+}
+
+void PairTriboInterface::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    const int j = list[k];
+    fint[j][0] += buf[m++];
+    fint[j][1] += buf[m++];
+    fint[j][2] += buf[m++];
+    qint[j] += buf[m++];
+    ncontact[j] += buf[m++];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairTriboInterface::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      fwrite(&setflag[i][j], sizeof(int), 1, fp);
+      if (setflag[i][j]) {
+        fwrite(&kx[i][j], sizeof(double), 1, fp);
+        fwrite(&ky[i][j], sizeof(double), 1, fp);
+        fwrite(&kz[i][j], sizeof(double), 1, fp);
+        fwrite(&r0[i][j], sizeof(double), 1, fp);
+      }
+    }
+}
+
+void PairTriboInterface::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  allocate();
+  const int me = comm->me;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      if (setflag[i][j]) {
+        if (me == 0) {
+          utils::sfread(FLERR, &kx[i][j], sizeof(double), 1, fp, nullptr, error);
+          utils::sfread(FLERR, &ky[i][j], sizeof(double), 1, fp, nullptr, error);
+          utils::sfread(FLERR, &kz[i][j], sizeof(double), 1, fp, nullptr, error);
+          utils::sfread(FLERR, &r0[i][j], sizeof(double), 1, fp, nullptr, error);
+        }
+        MPI_Bcast(&kx[i][j], 1, MPI_DOUBLE, 0, world);
+        MPI_Bcast(&ky[i][j], 1, MPI_DOUBLE, 0, world);
+        MPI_Bcast(&kz[i][j], 1, MPI_DOUBLE, 0, world);
+        MPI_Bcast(&r0[i][j], 1, MPI_DOUBLE, 0, world);
+      }
+    }
+}
+
+/* ----------------------------------------------------------------------
+   settings and the friction-heat account (so that a continued run keeps counting)
+------------------------------------------------------------------------- */
+
+void PairTriboInterface::write_restart_settings(FILE *fp)
+{
+  fwrite(&heat_rule, sizeof(int), 1, fp);
+  fwrite(&conduction_flag, sizeof(int), 1, fp);
+  fwrite(&qtotal, sizeof(double), 1, fp);
+  fwrite(&qpower_prev, sizeof(double), 1, fp);
+}
+
+void PairTriboInterface::read_restart_settings(FILE *fp)
+{
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &heat_rule, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &conduction_flag, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &qtotal, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &qpower_prev, sizeof(double), 1, fp, nullptr, error);
+  }
+  MPI_Bcast(&heat_rule, 1, MPI_INT, 0, world);
+  MPI_Bcast(&conduction_flag, 1, MPI_INT, 0, world);
+  MPI_Bcast(&qtotal, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&qpower_prev, 1, MPI_DOUBLE, 0, world);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairTriboInterface::write_data(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    if (setflag[i][i])
+      fprintf(fp, "%d %.15g %.15g %.15g %.15g\n", i, kx[i][i], ky[i][i], kz[i][i], r0[i][i]);
+}
+
+void PairTriboInterface::write_data_all(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++)
+      if (setflag[i][j])
+        fprintf(fp, "%d %d %.15g %.15g %.15g %.15g\n", i, j, kx[i][j], ky[i][j], kz[i][j],
+                r0[i][j]);
+}
+
+/* ----------------------------------------------------------------------
+   central force of isotropic springs (kx = ky = kz), for compute group/group and friends
+------------------------------------------------------------------------- */
+
+double PairTriboInterface::single(int /*i*/, int /*j*/, int itype, int jtype, double rsq,
+                                  double /*factor_coul*/, double /*factor_lj*/, double &fforce)
+{
+  const double k = kx[itype][jtype];
+  if (k != ky[itype][jtype] || k != kz[itype][jtype])
+    error->one(FLERR, "Pair tribo/interface single() needs isotropic springs (kx = ky = kz) for "
+                      "types {} {}: an anisotropic force is not central", itype, jtype);
+  const double rc = r0[itype][jtype];
+  fforce = 0.0;
+  if (rsq < rc * rc && rsq > 0.0) {
+    const double r = sqrt(rsq);
+    fforce = k * (rc - r) / r;
+  }
+  return 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void *PairTriboInterface::extract(const char *name, int &dim)
+{
+  dim = 2;
+  if (strcmp(name, "kx") == 0) return (void *) kx;
+  if (strcmp(name, "ky") == 0) return (void *) ky;
+  if (strcmp(name, "kz") == 0) return (void *) kz;
+  if (strcmp(name, "r0") == 0) return (void *) r0;
+  dim = 0;
+  if (strcmp(name, "friction_heat") == 0) return (void *) &qtotal;
+  return nullptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairTriboInterface::memory_usage()
+{
+  return Pair::memory_usage() + (double) nmax * 5 * sizeof(double);
+}

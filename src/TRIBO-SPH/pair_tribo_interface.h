@@ -1,0 +1,80 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   TRIBO-SPH: smoothed particle hydrodynamics for sliding friction and friction heat.
+   Distributed under the GNU General Public License version 2, like LAMMPS.
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(tribo/interface,PairTriboInterface);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_TRIBO_INTERFACE_H
+#define LMP_PAIR_TRIBO_INTERFACE_H
+
+#include "pair.h"
+
+namespace LAMMPS_NS {
+
+class PairTriboSPH;
+class FixTriboHeat;
+class FixTriboSPH;
+
+class PairTriboInterface : public Pair {
+ public:
+  PairTriboInterface(class LAMMPS *);
+  ~PairTriboInterface() override;
+
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  void write_data(FILE *) override;
+  void write_data_all(FILE *) override;
+  double single(int, int, int, int, double, double, double, double &) override;
+  void *extract(const char *, int &) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+  double memory_usage() override;
+
+  // per local atom, from the last force evaluation
+  double **interface_force() const { return fint; }
+  double *heat_power() const { return qint; }
+  double *contacts() const { return ncontact; }
+  double friction_heat() const { return qtotal; }
+
+  enum { HEAT_WORK, HEAT_SLIP, HEAT_NONE };
+
+ protected:
+  int heat_rule;          // friction heat: work (default), slip (Coulomb-like) or none
+  int conduction_flag;    // conduction across the contact
+  double **kx, **ky, **kz, **r0, **cut;
+
+  int nmax;
+  double **fint;       // interface force on each atom (3)
+  double *qint;        // heat power into each atom: friction share + contact conduction
+  double *ncontact;    // number of spring contacts of each atom
+  double qtotal;       // friction heat so far (all ranks)
+  double qpower_prev;  // friction power of the last step, for the trapezoidal sum
+
+  int cond_on;
+  PairTriboSPH *sph;
+  FixTriboSPH *fix_sph;
+  FixTriboHeat *fix_heat;
+
+  void allocate();
+  void grow_scratch();
+  template <int EVFLAG, int NEWTON, int RULE, int COND> double eval();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
