@@ -145,3 +145,88 @@ TEST_F(BadInput, UnphysicalStateStopsTheRun)
                    "Fix tribo/sph: density of atom 5 is -1 at step 0; the CFL estimate of the "
                    "stable time step is [0-9.e+-]+ \\(time step 1e-05\\)");
 }
+
+TEST_F(BadInput, TriboPT)
+{
+  box();
+  EXPECT_LMP_ERROR(cmd("fix pt nogroup tribo/pt k 1"), "Could not find fix group ID nogroup");
+  EXPECT_LMP_ERROR(cmd("fix pt all tribo/pt"), "needs exactly one of k");
+  EXPECT_LMP_ERROR(cmd("fix pt all tribo/pt k 1 kv 2 v 1"), "needs exactly one of k");
+  EXPECT_LMP_ERROR(cmd("fix pt all tribo/pt k -1"), "k must be > 0");
+  EXPECT_LMP_ERROR(cmd("fix pt all tribo/pt kv 5"), "kv needs a sliding speed v > 0");
+  EXPECT_LMP_ERROR(cmd("fix pt all tribo/pt k 1 v -3"), "v must be >= 0");
+  EXPECT_LMP_ERROR(cmd("fix pt all tribo/pt k 1 dir 0 0 0"), "dir must not be the zero vector");
+  EXPECT_LMP_ERROR(cmd("fix pt all tribo/pt k 1 dir 1 0"), "fix tribo/pt dir");
+  EXPECT_LMP_ERROR(cmd("fix pt all tribo/pt k 1 speed 3"), "Unknown fix tribo/pt keyword 'speed'");
+}
+
+TEST_F(BadInput, TriboDamp)
+{
+  box();
+  EXPECT_LMP_ERROR(cmd("fix d all tribo/damp"), "fix tribo/damp");
+  EXPECT_LMP_ERROR(cmd("fix d all tribo/damp -1"), "gamma must be >= 0");
+  EXPECT_LMP_ERROR(cmd("fix d all tribo/damp one"), "Expected floating point");
+  EXPECT_LMP_ERROR(cmd("fix d all tribo/damp 1 vel 1 2"), "fix tribo/damp vel");
+  EXPECT_LMP_ERROR(cmd("fix d all tribo/damp 1 extra"), "Unknown fix tribo/damp keyword 'extra'");
+}
+
+TEST_F(BadInput, TriboInterface)
+{
+  box();
+  EXPECT_LMP_ERROR(cmd("pair_style tribo/interface heat hot"), "heat must be 'work', 'slip' or 'none'");
+  EXPECT_LMP_ERROR(cmd("pair_style tribo/interface gap 1"), "Unknown pair style tribo/interface keyword 'gap'");
+  cmd("pair_style tribo/interface");
+  EXPECT_LMP_ERROR(cmd("pair_coeff 1 2 1 1 1"), "takes 'I J kx ky kz r0'");
+  EXPECT_LMP_ERROR(cmd("pair_coeff 1 2 -1 1 1 1"), "stiffnesses kx ky kz must be >= 0");
+  EXPECT_LMP_ERROR(cmd("pair_coeff 1 2 1 1 1 -0.5"), "cutoff r0 must be > 0");
+  cmds({"pair_coeff 1 1 1 1 1 1", "pair_coeff 2 2 1 1 1 1"});
+  EXPECT_LMP_ERROR(cmd("run 0"), "coefficients for types 1 2 are not set \\(no mixing");
+  cmds({"pair_coeff 1 1 1 1 1 1", "pair_coeff 2 2 1 1 1 1", "pair_style tribo/interface conduction yes",
+        "pair_coeff * * 1 1 1 1"});
+  EXPECT_LMP_ERROR(cmd("run 0"), "conduction yes needs pair style tribo/sph");
+}
+
+TEST_F(BadInput, InterfaceNeedsGhostVelocities)
+{
+  cmds({"units micro", "atom_style atomic", "lattice sc 0.855", "region box block 0 4 0 4 0 4",
+        "create_box 1 box", "create_atoms 1 box", "mass * 5.0", "pair_style tribo/interface",
+        "pair_coeff * * 1 1 1 1"});
+  EXPECT_LMP_ERROR(cmd("run 0"), "use 'comm_modify vel yes' \\(or 'heat none'\\)");
+}
+
+TEST_F(BadInput, FrictionCompute)
+{
+  box();
+  EXPECT_LMP_ERROR(cmd("compute mu all tribo/friction sliding w"), "sliding must be x, y or z");
+  EXPECT_LMP_ERROR(cmd("compute mu all tribo/friction sliding z"), "sliding and normal directions must differ");
+  EXPECT_LMP_ERROR(cmd("compute mu all tribo/friction bogus"), "Unknown compute tribo/friction keyword 'bogus'");
+  cmds({"pair_style zero 1.0", "pair_coeff * *", "compute mu all tribo/friction",
+        "thermo_style custom step c_mu[1]"});
+  EXPECT_LMP_ERROR(cmd("run 0"), "Compute tribo/friction needs pair style tribo/interface");
+}
+
+TEST_F(BadInput, FrictionComputeWithoutContacts)
+{
+  box();
+  cmds({"pair_style tribo/interface", "pair_coeff * * 1 1 1 0.1", "group one id 1",
+        "compute mu one tribo/friction", "thermo_style custom step c_mu[1]"});
+  EXPECT_LMP_ERROR(cmd("run 0"), "group one has no interface spring contacts");
+  cmds({"compute mu2 all tribo/friction spring nosuch", "thermo_style custom step c_mu2[1]"});
+  EXPECT_LMP_ERROR(cmd("run 0"), "spring: nosuch is not a fix tribo/pt");
+}
+
+TEST_F(BadInput, TempCompute)
+{
+  box();
+  EXPECT_LMP_ERROR(cmd("compute t all tribo/temp"), "needs at least one group");
+  EXPECT_LMP_ERROR(cmd("compute t all tribo/temp nogroup"), "group nogroup does not exist");
+  EXPECT_LMP_ERROR(cmd("compute t all tribo/temp all weight volume"), "weight must be none, mass or heat");
+  cmds({"pair_style zero 1.0", "pair_coeff * *", "compute t all tribo/temp all",
+        "thermo_style custom step c_t[1]"});
+  EXPECT_LMP_ERROR(cmd("run 0"), "needs per-atom temperatures");
+  cmds({"fix p all property/atom temperature ghost yes", "group none empty",
+        "compute t2 all tribo/temp none", "thermo_style custom step c_t2[1]"});
+  EXPECT_LMP_ERROR(cmd("run 0"), "group none is empty");
+  cmds({"uncompute t2", "compute t3 all tribo/temp all weight heat", "thermo_style custom step c_t3[1]"});
+  EXPECT_LMP_ERROR(cmd("run 0"), "weight heat needs fix tribo/heat");
+}

@@ -31,7 +31,7 @@ using namespace FixConst;
 /* ---------------------------------------------------------------------- */
 
 FixTriboHeat::FixTriboHeat(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), dtv(0.0), have_prev(0), idtemp0(-1), own_temperature(0), own_state(0), held_heat(0.0),
+    Fix(lmp, narg, arg), dtv(0.0), have_prev(0), pending_store(0), idtemp0(-1), own_temperature(0), own_state(0), held_heat(0.0),
     held_rate_prev(0.0), pair(nullptr), iface(nullptr)
 {
   if (narg < 4) utils::missing_cmd_args(FLERR, "fix tribo/heat", error);
@@ -150,9 +150,11 @@ void FixTriboHeat::setup(int /*vflag*/)
     if (th > 0.0) temp[i] = th;
   }
   check_state();
+  // as in fix tribo/sph: a new run stores its setup rates now and again at its first step
   if (!have_prev) {
     store_rates();
     held_rate_prev = held_power();
+    pending_store = 1;
   }
   have_prev = 1;
 }
@@ -162,6 +164,11 @@ void FixTriboHeat::setup(int /*vflag*/)
 void FixTriboHeat::initial_integrate(int /*vflag*/)
 {
   double *temp = atom->temperature;
+  if (pending_store) {
+    store_rates();
+    held_rate_prev = held_power();
+    pending_store = 0;
+  }
   const double *dtemp0 = atom->dvector[idtemp0];
   const int *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; i++) {

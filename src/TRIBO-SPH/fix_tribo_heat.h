@@ -45,6 +45,7 @@ class FixTriboHeat : public Fix {
   TriboThermalTable table;
   double dtv;
   int have_prev;
+  int pending_store;
   int idtemp0;
   std::string propid;
   int own_temperature;    // this fix created the temperature property

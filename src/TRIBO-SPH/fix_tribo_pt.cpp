@@ -99,13 +99,15 @@ FixTriboPT::~FixTriboPT()
 
 void FixTriboPT::post_constructor()
 {
-  const bool fresh = !modify->get_fix_by_id(propid);
-  TriboSPHUtil::add_property_fix(lmp, propid, "d2_" + anchorname + " 3 ghost no");
-  ianchor = TriboSPHUtil::custom_index(lmp, anchorname.c_str(), 3);
-  if (!fresh) return;    // restored from a restart file
+  // column 4 marks an anchor as set: anchors restored from a restart file stay as they were
+  TriboSPHUtil::add_property_fix(lmp, propid, "d2_" + anchorname + " 4 ghost no");
+  ianchor = TriboSPHUtil::custom_index(lmp, anchorname.c_str(), 4);
   double **anchor = atom->darray[ianchor];
   for (int i = 0; i < atom->nlocal; i++)
-    if (atom->mask[i] & groupbit) domain->unmap(atom->x[i], atom->image[i], anchor[i]);
+    if ((atom->mask[i] & groupbit) && anchor[i][3] == 0.0) {
+      domain->unmap(atom->x[i], atom->image[i], anchor[i]);
+      anchor[i][3] = 1.0;
+    }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -126,7 +128,7 @@ double FixTriboPT::now() const
 
 void FixTriboPT::init()
 {
-  ianchor = TriboSPHUtil::custom_index(lmp, anchorname.c_str(), 3);
+  ianchor = TriboSPHUtil::custom_index(lmp, anchorname.c_str(), 4);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -158,7 +160,7 @@ void FixTriboPT::post_force(int vflag)
   espring_local = 0.0;
   fsum_local[0] = fsum_local[1] = fsum_local[2] = 0.0;
   for (int i = 0; i < atom->nlocal; i++) {
-    if (!(mask[i] & groupbit)) {
+    if (!(mask[i] & groupbit) || anchor[i][3] == 0.0) {
       fspr[i][0] = fspr[i][1] = fspr[i][2] = 0.0;
       continue;
     }

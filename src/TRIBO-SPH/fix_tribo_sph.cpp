@@ -36,7 +36,7 @@ static constexpr char RATE_PROPS[] = "d_tribo_drho_prev d_tribo_de_prev d2_tribo
 /* ---------------------------------------------------------------------- */
 
 FixTriboSPH::FixTriboSPH(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), courant(0.3), have_prev(0), irho(-1), ie(-1), is(-1), idrho0(-1),
+    Fix(lmp, narg, arg), courant(0.3), have_prev(0), pending_store(0), irho(-1), ie(-1), is(-1), idrho0(-1),
     ide0(-1), ids0(-1), if0(-1), pair(nullptr)
 {
   if (!modify->get_fix_by_style("^tribo/sph$").empty())
@@ -157,8 +157,12 @@ void FixTriboSPH::setup(int /*vflag*/)
                      update->dt, dtcfl);
   }
   // a continued run (or one read from a restart file) keeps the rates of its last step,
-  // so that it continues exactly as one uninterrupted run
-  if (!have_prev) store_rates();
+  // so that it continues exactly as one uninterrupted run; a new one stores them at its first
+  // step again, after every fix has added its setup force (stored now for run 0 and output)
+  if (!have_prev) {
+    store_rates();
+    pending_store = 1;
+  }
   have_prev = 1;
   check_state();
 }
@@ -184,6 +188,10 @@ void FixTriboSPH::initial_integrate(int /*vflag*/)
   double **f0 = atom->darray[if0];
   const bool stress = pair->stress_on();
   const double halfdt2 = 0.5 * dtv * dtv;
+  if (pending_store) {
+    store_rates();
+    pending_store = 0;
+  }
 
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;

@@ -46,6 +46,7 @@ class FixTriboSPH : public Fix {
  protected:
   double dtv, courant;
   int have_prev;    // the rates of the last step are stored (they travel in restart files)
+  int pending_store;    // store the setup rates at the first step
   int irho, ie, is, idrho0, ide0, ids0, if0;
   PairTriboSPH *pair;
   std::string propid, rateid;

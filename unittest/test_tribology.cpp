@@ -1,0 +1,389 @@
+// The tribology styles: PT springs and damping against closed forms and stock fixes, the
+// interface springs against harmonic/cut and hand computations, the friction coefficient,
+// the energy budget of a small slide, and its reproducibility across ranks, newton and restart.
+
+#include "tribo_test.h"
+
+#include "comm.h"
+#include "force.h"
+#include "modify.h"
+#include "fix.h"
+#include "compute.h"
+#include "pair.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstdio>
+
+using TriboTest::LammpsTest;
+
+namespace {
+// one particle (mass 5, at the origin) in an otherwise empty box, integrated by fix tribo/sph
+std::vector<std::string> lone_particle()
+{
+  return {"units micro", "atom_style atomic", "atom_modify map array", "boundary f f f",
+          "region box block -50 50 -50 50 -50 50", "create_box 1 box",
+          "create_atoms 1 single 0 0 0 units box", "mass 1 5.0", "comm_modify vel yes",
+          "pair_style tribo/sph", "pair_coeff 1 1 7.86 1.075e8 5.25e7", "fix sph all tribo/sph"};
+}
+
+double x_of_tag(LAMMPS_NS::LAMMPS *lmp, int tag, int k)
+{
+  double mine = 0.0, all;
+  for (int i = 0; i < lmp->atom->nlocal; i++)
+    if (lmp->atom->tag[i] == tag) mine = lmp->atom->x[i][k];
+  MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  return all;
+}
+}    // namespace
+
+// x(t) = x0 + V t + (v0 - V)/w sin(w t) for m x'' = K (x0 + V t - x)
+TEST_F(LammpsTest, DrivenOscillatorClosedForm)
+{
+  const double m = 5.0, k = 20.0, vel = 3.0, v0 = 1.0, w = std::sqrt(k / m);
+  const double dt = 1.0e-4 / w;
+  const int nsteps = (int) std::lround(M_PI / w / dt);
+  cmds(lone_particle());
+  cmds({fmt::format("fix pt all tribo/pt k {} v {}", k, vel),
+        fmt::format("velocity all set {} 0 0 units box", v0), fmt::format("timestep {:.17g}", dt),
+        fmt::format("run {} post no", nsteps)});
+  const double t = nsteps * dt;
+  const double exact = vel * t + (v0 - vel) / w * std::sin(w * t);
+  const double got = x_of_tag(lmp, 1, 0);
+  if (lmp->comm->me == 0)
+    std::printf("[ measured ] driven oscillator: relative error %.3e\n", std::fabs(got / exact - 1.0));
+  EXPECT_NEAR(got / exact, 1.0, 1e-8);
+}
+
+// with damping towards the anchors' velocity: y = (v0 - V)/wd exp(-g t/2) sin(wd t)
+TEST_F(LammpsTest, DampedDrivenOscillatorClosedForm)
+{
+  const double m = 5.0, k = 20.0, vel = 3.0, v0 = 1.0, g = 0.8, w = std::sqrt(k / m);
+  const double wd = std::sqrt(w * w - 0.25 * g * g);
+  const double dt = 1.0e-4 / w;
+  const int nsteps = (int) std::lround(1.3 * M_PI / wd / dt);
+  cmds(lone_particle());
+  cmds({fmt::format("fix pt all tribo/pt k {} v {}", k, vel),
+        fmt::format("fix damp all tribo/damp {} vel {} 0 0", g, vel),
+        fmt::format("velocity all set {} 0 0 units box", v0), fmt::format("timestep {:.17g}", dt),
+        fmt::format("run {} post no", nsteps)});
+  const double t = nsteps * dt;
+  const double exact = vel * t + (v0 - vel) / wd * std::exp(-0.5 * g * t) * std::sin(wd * t);
+  const double got = x_of_tag(lmp, 1, 0);
+  if (lmp->comm->me == 0)
+    std::printf("[ measured ] damped driven oscillator: relative error %.3e\n",
+                std::fabs(got / exact - 1.0));
+  EXPECT_NEAR(got / exact, 1.0, 1e-8);
+}
+
+class CompareStock : public LammpsTest {
+ protected:
+  // random gas of 50 atoms of mass 5 with random velocities, displaced after fixes exist
+  void gas(const std::vector<std::string> &fixes)
+  {
+    cmds({"units micro", "atom_style atomic", "atom_modify map array", "boundary p p p",
+          "region box block 0 10 0 10 0 10", "create_box 1 box",
+          "create_atoms 1 random 50 4242 NULL overlap 0.5 units box", "mass 1 5.0",
+          "pair_style zero 1.0", "pair_coeff * *",
+          "velocity all create 10.0 991 loop geom units box"});
+    cmds(fixes);
+    cmds({"displace_atoms all random 0.3 0.3 0.3 77 units box", "run 0 post no"});
+  }
+  std::vector<double> forces()
+  {
+    const int n = 50;
+    std::vector<double> mine(3 * n, 0.0), all(3 * n);
+    for (int i = 0; i < lmp->atom->nlocal; i++)
+      for (int k = 0; k < 3; k++) mine[3 * (lmp->atom->tag[i] - 1) + k] = lmp->atom->f[i][k];
+    MPI_Allreduce(mine.data(), all.data(), 3 * n, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    return all;
+  }
+};
+
+TEST_F(CompareStock, DampEqualsFixViscous)
+{
+  gas({"fix d all tribo/damp 0.7"});
+  const auto ours = forces();
+  close();
+  open();
+  gas({"fix d all viscous 3.5"});    // gamma_i = m gamma = 5 x 0.7
+  const auto stock = forces();
+  double scale = 0.0;
+  for (double f : stock) scale = std::max(scale, std::fabs(f));
+  ASSERT_GT(scale, 0.0);
+  for (size_t k = 0; k < ours.size(); k++) EXPECT_NEAR(ours[k], stock[k], 1e-14 * scale);
+}
+
+TEST_F(CompareStock, StillSpringEqualsSpringSelf)
+{
+  gas({"fix s all tribo/pt k 12.5", "fix_modify s energy yes"});
+  const auto ours = forces();
+  const double eours = lmp->modify->get_fix_by_id("s")->compute_scalar();
+  close();
+  open();
+  gas({"fix s all spring/self 12.5", "fix_modify s energy yes"});
+  const auto stock = forces();
+  const double estock = lmp->modify->get_fix_by_id("s")->compute_scalar();
+  double scale = 0.0;
+  for (double f : stock) scale = std::max(scale, std::fabs(f));
+  ASSERT_GT(scale, 0.0);
+  for (size_t k = 0; k < ours.size(); k++) EXPECT_NEAR(ours[k], stock[k], 1e-13 * scale);
+  EXPECT_NEAR(eours, estock, 1e-12 * estock);
+}
+
+class InterfaceTest : public LammpsTest {
+ protected:
+  void cluster(const std::string &pair, const std::string &coeff, const std::string &newton)
+  {
+    cmds({"units micro", "atom_style atomic", "atom_modify map array", "boundary f f f",
+          "newton " + newton, "region box block -5 5 -5 5 -5 5", "create_box 2 box",
+          "region ball sphere 0 0 0 2.5", "create_atoms 1 random 30 1717 ball overlap 0.3 units box",
+          "create_atoms 2 random 30 2929 ball overlap 0.3 units box", "mass * 5.0",
+          "comm_modify vel yes", "pair_style " + pair, "pair_coeff 1 2 " + coeff,
+          "pair_coeff 1 1 " + coeff, "pair_coeff 2 2 " + coeff,
+          "compute p all pressure NULL virial", "thermo_style custom step c_p[*]",
+          "run 0 post no"});
+  }
+  std::vector<double> state()
+  {
+    std::vector<double> s(3 * 60, 0.0), all(s.size());
+    for (int i = 0; i < lmp->atom->nlocal; i++)
+      for (int k = 0; k < 3; k++) s[3 * (lmp->atom->tag[i] - 1) + k] = lmp->atom->f[i][k];
+    MPI_Allreduce(s.data(), all.data(), (int) s.size(), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    auto *c = lmp->modify->get_compute_by_id("p");
+    c->compute_vector();
+    for (int k = 0; k < 6; k++) all.push_back(c->vector[k]);
+    return all;
+  }
+};
+
+TEST_F(InterfaceTest, IsotropicEqualsHarmonicCut)
+{
+  for (const char *newton : {"on", "off"}) {
+    cluster("tribo/interface heat none", "8.0 8.0 8.0 1.1", newton);
+    const auto ours = state();
+    close();
+    open();
+    cluster("harmonic/cut", "4.0 1.1", newton);
+    const auto stock = state();
+    close();
+    open();
+    double scale = 0.0;
+    for (size_t k = 0; k < 180; k++) scale = std::max(scale, std::fabs(stock[k]));
+    ASSERT_GT(scale, 0.0);
+    for (size_t k = 0; k < 180; k++) EXPECT_NEAR(ours[k], stock[k], 1e-13 * scale) << newton;
+    for (size_t k = 180; k < 186; k++)
+      EXPECT_NEAR(ours[k], stock[k], 1e-12 * std::fabs(stock[180])) << "virial " << k - 180;
+  }
+}
+
+TEST_F(InterfaceTest, AnisotropicForceAtKnownGeometry)
+{
+  cmds({"units micro", "atom_style atomic", "atom_modify map array", "boundary f f f",
+        "region box block -5 5 -5 5 -5 5", "create_box 2 box", "create_atoms 1 single 0 0 0 units box",
+        "create_atoms 2 single 0.3 -0.2 -0.6 units box", "mass * 5.0", "comm_modify vel yes",
+        "pair_style tribo/interface heat none", "pair_coeff 1 2 10.0 1.0 0.5 1.0",
+        "pair_coeff 1 1 0 0 0 0.01", "pair_coeff 2 2 0 0 0 0.01", "run 0 post no"});
+  const double d[3] = {-0.3, 0.2, 0.6}, r = std::sqrt(0.09 + 0.04 + 0.36), k[3] = {10.0, 1.0, 0.5};
+  for (int a = 0; a < 3; a++) {
+    double mine = 0.0, all;
+    for (int i = 0; i < lmp->atom->nlocal; i++)
+      if (lmp->atom->tag[i] == 1) mine = lmp->atom->f[i][a];
+    MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    EXPECT_NEAR(all, -k[a] * (r - 1.0) * d[a] / r, 1e-14) << a;
+  }
+}
+
+// mu of a slider atom on a spring above one substrate atom, by hand
+TEST_F(LammpsTest, FrictionCoefficientByHand)
+{
+  cmds({"units micro", "atom_style atomic", "atom_modify map array", "boundary f f f",
+        "region box block -5 5 -5 5 -5 5", "create_box 2 box",
+        "create_atoms 1 single 0 0 0.8 units box", "create_atoms 2 single -0.3 0.1 0 units box",
+        "mass * 5.0", "comm_modify vel yes", "group top type 1",
+        "pair_style tribo/interface", "pair_coeff 1 2 10.0 1.0 1.0 1.0", "pair_coeff 1 1 0 0 0 0.01",
+        "pair_coeff 2 2 0 0 0 0.01", "fix pt top tribo/pt k 4.0 v 2.0",
+        "compute mu top tribo/friction", "thermo_style custom step c_mu[*]", "timestep 0.01",
+        "run 0 post no", "displace_atoms top move 0.05 0 -0.02 units box", "run 0 post no"});
+  // anchor at t = 0 where the atom started: spring force K (x0 - x)
+  const double fspr[3] = {4.0 * -0.05, 0.0, 4.0 * 0.02};
+  const double d[3] = {0.35, -0.1, 0.78}, r = std::sqrt(0.35 * 0.35 + 0.01 + 0.78 * 0.78);
+  const double fint[3] = {-10.0 * (r - 1.0) * d[0] / r, 0.0, -1.0 * (r - 1.0) * d[2] / r};
+  auto *c = lmp->modify->get_compute_by_id("mu");
+  c->compute_vector();
+  EXPECT_NEAR(c->vector[1], fspr[0] + fint[0], 1e-14);
+  EXPECT_NEAR(c->vector[2], fspr[2] + fint[2], 1e-14);
+  EXPECT_NEAR(c->vector[0], (fspr[0] + fint[0]) / (fspr[2] + fint[2]), 1e-13);
+  EXPECT_NEAR(c->vector[3], fspr[0], 1e-14);
+  EXPECT_NEAR(c->vector[6], fint[2], 1e-14);
+}
+
+// ---------------------------------------------------------------------------------------
+// a small slide: substrate 8x4x3 (bottom layer on still springs), slider 4x4x2, SPH, heat
+
+class SlideTest : public LammpsTest {
+ protected:
+  void scene(const std::string &heat_rule = "work", const std::string &newton = "on")
+  {
+    cmds({"units micro", "atom_style atomic", "atom_modify map array", "newton " + newton,
+          "boundary p p s", "lattice sc 0.855", "region box block 0 8 0 4 -0.5 5.5",
+          "create_box 4 box", "region sub block INF INF INF INF -0.1 1.1",
+          "region l3 block INF INF INF INF 1.9 2.1", "region l4 block 2 5.5 INF INF 2.9 3.1",
+          "region l5 block 2 5.5 INF INF 3.9 4.1", "create_atoms 1 region sub",
+          "create_atoms 2 region l3", "create_atoms 3 region l4", "create_atoms 4 region l5",
+          "mass * 4.9128", "region l1 block INF INF INF INF -0.1 0.1", "group L1 region l1",
+          "group L3 type 2", "group L4 type 3", "group slider type 3 4",
+          "group substrate type 1 2", "comm_modify vel yes",
+          "pair_style hybrid/overlay tribo/sph tribo/interface heat " + heat_rule});
+    coeffs();
+    cmds({
+          "fix sph all tribo/sph",
+          "fix heat all tribo/heat Fe.thermal", "set group slider temperature 300",
+          "set group substrate temperature 302", "velocity slider set 50 0 0 units box",
+          "fix drive slider tribo/pt k 5000 v 50", "fix hold L1 tribo/pt k 5000",
+          "fix ds slider tribo/damp 2.0 vel 50 0 0", "fix dsub substrate tribo/damp 2.0",
+          "compute mu L4 tribo/friction spring drive", "timestep 2e-5"});
+  }
+  // hybrid styles keep no coefficients in restart files: given again after read_restart
+  void coeffs()
+  {
+    cmds({"pair_coeff 1 1 tribo/sph 7.86 1.075e8 5.25e7", "pair_coeff 2 2 tribo/sph 7.86 1.075e8 5.25e7",
+          "pair_coeff 3 3 tribo/sph 7.86 1.075e8 5.25e7", "pair_coeff 4 4 tribo/sph 7.86 1.075e8 5.25e7",
+          "pair_coeff 1 2 tribo/sph", "pair_coeff 3 4 tribo/sph",
+          // the paper's ratios: k_y = k_z = 0.1 k_x
+          "pair_coeff 2 3 tribo/interface 2000 200 200 1.026", "pair_coeff 1 3 none",
+          "pair_coeff 1 4 none", "pair_coeff 2 4 none"});
+  }
+  double kinetic()
+  {
+    return sum_atoms([&](int i) {
+      const double *v = lmp->atom->v[i];
+      return 0.5 * mass_of(i) * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    });
+  }
+  double fixval(const char *id, int n)
+  {
+    auto *f = lmp->modify->get_fix_by_id(id);
+    return (n < 0) ? f->compute_scalar() : f->compute_vector(n);
+  }
+  // mu every 20 steps over nsteps
+  std::vector<double> mu_series(int nsteps)
+  {
+    std::vector<double> out;
+    auto *c = lmp->modify->get_compute_by_id("mu");
+    for (int s = 0; s < nsteps; s += 20) {
+      cmd("run 20 pre no post no");
+      c->compute_vector();
+      out.push_back(c->vector[0]);
+    }
+    return out;
+  }
+};
+
+TEST_F(SlideTest, EnergyBudgetCloses)
+{
+  scene();
+  cmd("run 0 post no");
+  const double ke0 = kinetic(), u0 = fixval("sph", 0);
+  const double es0 = fixval("drive", 3) + fixval("hold", 3);
+  cmd("run 1500 post no");
+  const double work = fixval("drive", 4) + fixval("hold", 4);
+  const double dke = kinetic() - ke0, du = fixval("sph", 0) - u0;
+  const double des = fixval("drive", 3) + fixval("hold", 3) - es0;
+  const double damp = fixval("ds", -1) + fixval("dsub", -1);
+  const double heat = fixval("heat", 2);
+  const double balance = dke + du + des + damp + heat;
+  if (lmp->comm->me == 0)
+    std::printf("[ measured ] budget: anchor work %.6g = dKE %.4g + du %.4g + dEspring %.4g + "
+                "damping %.4g + friction heat %.4g = %.6g (rel. error %.2e)\n",
+                work, dke, du, des, damp, heat, balance, std::fabs(balance / work - 1.0));
+  // the work rule counts heat of either sign (MODEL.md); it must not be negligible here
+  EXPECT_GT(std::fabs(heat), 0.01 * std::fabs(work));
+  EXPECT_GT(damp, 0.0);
+  EXPECT_NEAR(balance / work, 1.0, 0.01);
+}
+
+TEST_F(SlideTest, SlipRuleCountsOnlyPositiveTangentialPower)
+{
+  scene("slip");
+  cmd("run 500 post no");
+  const double slip = fixval("heat", 2);
+  close();
+  open();
+  scene("work");
+  cmd("run 500 post no");
+  const double work = fixval("heat", 2);
+  if (lmp->comm->me == 0)
+    std::printf("[ measured ] friction heat after 500 steps: work rule %.4g, slip rule %.4g\n",
+                work, slip);
+  EXPECT_GT(slip, 0.0);
+  EXPECT_NE(slip, work);
+}
+
+TEST_F(SlideTest, ReproducibleAcrossRanksNewtonAndRestart)
+{
+  // reference: this rank alone
+  const int nsteps = 400;
+  auto *world = lmp;
+  (void) world;
+  close();
+  {
+    std::vector<std::string> args = {"tribotest", "-log", "none", "-nocite", "-screen", "none"};
+    std::vector<char *> argv;
+    for (auto &a : args) argv.push_back(&a[0]);
+    lmp = new LAMMPS_NS::LAMMPS((int) argv.size(), argv.data(), MPI_COMM_SELF);
+    cmd(std::string("plugin load ") + TRIBO_SPH_PLUGIN);
+  }
+  scene();
+  cmd("run 0 post no");
+  std::vector<double> ref;
+  {
+    auto *c = lmp->modify->get_compute_by_id("mu");
+    for (int s = 0; s < nsteps; s += 20) {
+      cmd("run 20 pre no post no");
+      c->compute_vector();
+      ref.push_back(c->vector[0]);
+    }
+  }
+  delete lmp;
+  lmp = nullptr;
+
+  auto compare = [&](const std::vector<double> &got, const char *what) {
+    ASSERT_EQ(got.size(), ref.size());
+    double scale = 0.0, maxdiff = 0.0;
+    for (double m : ref) scale = std::max(scale, std::fabs(m));
+    ASSERT_GT(scale, 0.0);
+    for (size_t k = 0; k < ref.size(); k++) {
+      EXPECT_NEAR(got[k], ref[k], 1e-8 * scale) << what << " sample " << k;
+      maxdiff = std::max(maxdiff, std::fabs(got[k] - ref[k]) / scale);
+    }
+    if (lmp->comm->me == 0) std::printf("[ measured ] mu(t), %s: max rel. difference %.2e\n", what, maxdiff);
+  };
+
+  for (const char *newton : {"on", "off"}) {
+    open();
+    scene("work", newton);
+    cmd("run 0 post no");
+    compare(mu_series(nsteps), newton[1] == 'n' ? "all ranks, newton on" : "all ranks, newton off");
+    close();
+  }
+
+  // restart at mid-slide
+  open();
+  scene();
+  cmd("run 0 post no");
+  auto first = mu_series(nsteps / 2);
+  cmd("write_restart slide.restart");
+  close();
+  open();
+  cmd("read_restart slide.restart");
+  coeffs();
+  cmds({"fix sph all tribo/sph", "fix heat all tribo/heat Fe.thermal",
+        "fix drive slider tribo/pt k 5000 v 50", "fix hold L1 tribo/pt k 5000",
+        "fix ds slider tribo/damp 2.0 vel 50 0 0", "fix dsub substrate tribo/damp 2.0",
+        "compute mu L4 tribo/friction spring drive", "run 0 post no"});
+  auto second = mu_series(nsteps / 2);
+  first.insert(first.end(), second.begin(), second.end());
+  compare(first, "restart at mid-slide");
+  if (lmp->comm->me == 0) std::remove("slide.restart");
+}
