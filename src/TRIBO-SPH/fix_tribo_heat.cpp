@@ -191,6 +191,13 @@ void FixTriboHeat::final_integrate()
     const double rate = heating(i) / table.heat_capacity(temp[i]);
     temp[i] += dth * (rate - dtemp0[i]);
   }
+  // LAMMPS's heatflow property, where one exists: the heating power of each atom
+  if (atom->heatflow_flag) {
+    double *heatflow = atom->heatflow;
+    for (int i = 0; i < atom->nlocal; i++)
+      if (mask[i] & groupbit)
+        heatflow[i] = heating(i) * (atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]]);
+  }
   const double power = held_power();
   held_heat += dth * (power + held_rate_prev);
   held_rate_prev = power;
