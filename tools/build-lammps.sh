@@ -64,12 +64,13 @@ mkdir -p "$work/lists/partial" "$work/cache/archives/partial" "$work/src"
 echo "deb-src http://deb.debian.org/debian $suite main" > "$work/sources.list"
 echo "build-lammps: fetching the Sources index of Debian $suite" >&2
 apt-get "${apt_opts[@]}" update >&2
-orig=lammps_$upver.orig.tar.xz
-want=$(apt-cache "${apt_opts[@]}" showsrc lammps |
-       awk -v v="$pkgver" -v f="$orig" '/^Package:/{ok=0} /^Version:/{ok=($2==v)}
-            /^Checksums-Sha256:/{s=1; next} /^[^ ]/{s=0} ok && s && $3==f {print $1; exit}')
-if [ -z "$want" ]; then
-  echo "build-lammps: Debian $suite does not list lammps $pkgver (or its $orig); cannot verify a download" >&2
+# the orig tarball's name (.tar.xz or .tar.gz) and sha256 from the signed Sources index
+read -r want orig < <(apt-cache "${apt_opts[@]}" showsrc lammps |
+       awk -v v="$pkgver" -v f="lammps_$upver.orig.tar." '/^Package:/{ok=0} /^Version:/{ok=($2==v)}
+            /^Checksums-Sha256:/{s=1; next} /^[^ ]/{s=0}
+            ok && s && index($3, f) == 1 {print $1, $3; exit}') || true
+if [ -z "${want:-}" ]; then
+  echo "build-lammps: Debian $suite does not list lammps $pkgver (or its orig tarball); cannot verify a download" >&2
   exit 1
 fi
 # The archive answers 404 for this version's .dsc, so apt exits non-zero even when the
@@ -87,8 +88,15 @@ if [ "$got" != "$want" ]; then
 fi
 echo "build-lammps: $orig verified (sha256 $got)" >&2
 
-tar -xJf "$work/src/$orig" -C "$work/src"
-srcdir=$(find "$work/src" -mindepth 1 -maxdepth 1 -type d -name 'lammps-*' | head -1)
+# stable's tarball has a top directory, unstable's has none
+mkdir -p "$work/src/tree"
+tar -xf "$work/src/$orig" -C "$work/src/tree"
+cmakelists=$(find "$work/src/tree" -mindepth 2 -maxdepth 3 -path '*/cmake/CMakeLists.txt' | sort | head -1)
+if [ -z "$cmakelists" ]; then
+  echo "build-lammps: $orig holds no LAMMPS source tree (no */cmake/CMakeLists.txt)" >&2
+  exit 1
+fi
+srcdir=$(dirname "$(dirname "$cmakelists")")
 echo "build-lammps: building LAMMPS $lmpdate with $jobs jobs (several minutes)" >&2
 cmake -S "$srcdir/cmake" -B "$work/build" -G Ninja -D "CMAKE_INSTALL_PREFIX=$prefix" "${opts[@]}" >&2
 cmake --build "$work/build" -j "$jobs" >&2

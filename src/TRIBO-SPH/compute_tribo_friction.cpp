@@ -60,7 +60,7 @@ ComputeTriboFriction::ComputeTriboFriction(LAMMPS *lmp, int narg, char **arg) :
 
   vector_flag = 1;
   size_vector = 7;
-  extvector = 0;
+  extvector = -1;    // mu intensive, the forces extensive
   extlist = new int[7]{0, 1, 1, 1, 1, 1, 1};
   vector = new double[7];
 }
