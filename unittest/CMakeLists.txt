@@ -78,3 +78,9 @@ foreach(y ${STYLE_YAMLS})
   add_tribo_test(test_yaml_styles OWNMAIN RANKS 1 2 SOURCES test_yaml_styles.cpp ARGS ${y})
 endforeach()
 add_tribo_test(test_tribology RANKS 1 2 SOURCES test_tribology.cpp)
+
+# the host LAMMPS itself (only when it came from tools/build-lammps.sh, which gives LAMMPS_ROOT)
+if(LAMMPS_BINARY)
+  add_test(NAME test_host COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_host.sh ${LAMMPS_BINARY}
+                                  $<TARGET_FILE_DIR:tribosphplugin>)
+endif()
