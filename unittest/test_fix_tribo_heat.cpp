@@ -5,6 +5,8 @@
 
 #include "comm.h"
 #include "domain.h"
+#include "fix.h"
+#include "modify.h"
 
 #include <cmath>
 #include <cstdio>
@@ -158,4 +160,76 @@ TEST_F(HeatTest, IronTableSetsConductivity)
   if (lmp->comm->me == 0) std::remove("constant.thermal");
   EXPECT_GT(rate[0], 0.0);    // the cold particle gains heat
   EXPECT_NEAR(rate[0] / rate[1], expect, 1e-12);
+}
+
+TEST_F(HeatTest, NearestLookupTakesTheClosestRow)
+{
+  // the paper's rule: kappa at 640 K is the 600 K row (54.7), linear gives 54.7 - 0.4 * 5.9
+  double rate[2];
+  int n = 0;
+  for (const char *mode : {"nearest", "linear"}) {
+    if (n) {
+      close();
+      open();
+    }
+    cmds({"units micro", "atom_style atomic", "boundary f f f", "region box block -5 5 -5 5 -5 5",
+          "create_box 1 box", "create_atoms 1 single 0 0 0 units box",
+          "create_atoms 1 single 0.9 0 0 units box", "mass 1 5.0", "comm_modify vel yes",
+          "pair_style tribo/sph", "pair_coeff 1 1 7.86 1.075e8 5.25e7", "fix sph all tribo/sph",
+          std::string("fix heat all tribo/heat Fe.thermal lookup ") + mode,
+          "set atom 1 temperature 640", "set atom 2 temperature 640.001", "run 0 post no"});
+    const double *de = dvec("tribo_de_prev");
+    double mine = 0.0;
+    for (int i = 0; i < lmp->atom->nlocal; i++)
+      if (lmp->atom->tag[i] == 1) mine = de[i];
+    MPI_Allreduce(&mine, &rate[n], 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    n++;
+  }
+  EXPECT_NEAR(rate[0] / rate[1], 54.7 / (54.7 - 0.4 * 5.9), 1e-6);
+}
+
+TEST_F(HeatTest, HeldGroupStaysAndEnergyIsAccounted)
+{
+  // the hot block is held at 400 K: it stays there, the cold block warms, and the heat the
+  // hold puts in equals the rise of the thermal energy (no other source in a frozen solid)
+  write_constant_table("constant.thermal");
+  bar(40, 0.855, RHO0, "constant.thermal");
+  // unfix deletes the temperatures this fix created: set them again
+  cmds({"unfix heat", "fix heat all tribo/heat constant.thermal hold hot 400",
+        "set type 1 temperature 300", "set type 2 temperature 400", "timestep 0.002",
+        "run 0 post no"});
+  auto *fix = lmp->modify->get_fix_by_id("heat");
+  const double e0 = fix->compute_vector(0);
+  cmd("run 200 post no");
+  const double e1 = fix->compute_vector(0), held = fix->compute_vector(1);
+  auto *atom = lmp->atom;
+  const double hotmax = max_atoms([&](int i) { return atom->type[i] == 2 ? std::fabs(atom->temperature[i] - 400.0) : 0.0; });
+  const double coldmean = sum_atoms([&](int i) { return atom->type[i] == 1 ? atom->temperature[i] : 0.0; }) /
+      sum_atoms([&](int i) { return atom->type[i] == 1 ? 1.0 : 0.0; });
+  if (lmp->comm->me == 0) {
+    std::printf("[ measured ] held heat %.6g, thermal energy rise %.6g, relative difference %.2e\n",
+                held, e1 - e0, std::fabs(held / (e1 - e0) - 1.0));
+    std::remove("constant.thermal");
+  }
+  EXPECT_EQ(hotmax, 0.0);
+  EXPECT_GT(coldmean, 301.0);
+  EXPECT_GT(held, 0.0);
+  EXPECT_NEAR(held / (e1 - e0), 1.0, 1e-3);
+}
+
+TEST_F(HeatTest, ThermalEnergyConservedWithIronTable)
+{
+  // conduction only moves heat: sum m H(T) with the iron table's Cp(T) stays constant
+  bar(40, 0.855, RHO0, "Fe.thermal");
+  cmds({"timestep 0.002", "run 0 post no"});
+  auto *fix = lmp->modify->get_fix_by_id("heat");
+  const double e0 = fix->compute_vector(0);
+  cmd("run 250 post no");
+  const double e1 = fix->compute_vector(0);
+  const double moved = sum_atoms([&](int i) { return lmp->atom->type[i] == 1 ? mass_of(i) * CP * (lmp->atom->temperature[i] - 300.0) : 0.0; });
+  if (lmp->comm->me == 0)
+    std::printf("[ measured ] iron table: thermal energy change %.3e of the heat moved %.3e\n",
+                e1 - e0, moved);
+  EXPECT_GT(moved, 0.0);
+  EXPECT_LT(std::fabs(e1 - e0), 1e-3 * moved);
 }
