@@ -84,3 +84,9 @@ if(LAMMPS_BINARY)
   add_test(NAME test_host COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_host.sh ${LAMMPS_BINARY}
                                   $<TARGET_FILE_DIR:tribosphplugin>)
 endif()
+
+# the analysis script of examples/friction-iron (Debian's Python: numpy, scipy, matplotlib)
+if(EXISTS /usr/bin/python3)
+  add_test(NAME test_analysis COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_analysis.py)
+  set_tests_properties(test_analysis PROPERTIES ENVIRONMENT "MPLBACKEND=Agg")
+endif()

@@ -1,0 +1,212 @@
+#!/usr/bin/python3
+"""Tests of examples/friction-iron/analyze.py on synthetic data with known parameters.
+
+    /usr/bin/python3 unittest/test_analysis.py          (or: -m unittest from unittest/)
+
+Ends with a line 'N passed, N failed' and exits non-zero on any failure."""
+
+import os
+import shutil
+import sys
+import tempfile
+import unittest
+
+os.environ.setdefault("MPLBACKEND", "Agg")
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "examples", "friction-iron"))
+
+import numpy as np                       # noqa: E402
+import analyze as an                     # noqa: E402
+
+A_CG = 0.855
+
+
+def stick_slip(x, spacing=A_CG, amp=1.0, mean=-0.3, slip_fraction=0.15):
+    """A sawtooth mu(x): a slow linear build-up of |mu| (stick) over 1 - slip_fraction of each
+    period, a fast drop (slip); negative like our mu (friction against +x)."""
+    ph = np.mod(x / spacing, 1.0)
+    up = 1.0 - slip_fraction
+    saw = np.where(ph < up, ph / up, (1.0 - ph) / slip_fraction)     # 0 .. 1 .. 0
+    return mean - amp * (saw - 0.5)
+
+
+class TestRead(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.mkdtemp()
+
+    def tearDown(self):
+        shutil.rmtree(self.dir)
+
+    def test_skips_comments(self):
+        p = os.path.join(self.dir, "mu.dat")
+        with open(p, "w") as f:
+            f.write("# Time-averaged data for fix mu\n# TimeStep v_dist c_mu[1]\n"
+                    "0 0 0\n10 0.025 0.5\n20 0.05 -0.25\n")
+        d = an.read_ave_time(p)
+        self.assertEqual(d.shape, (3, 3))
+        np.testing.assert_allclose(d[:, 2], [0, 0.5, -0.25])
+
+    def test_resumed_file(self):
+        # killed at step 30, resumed from the restart at step 20 and appended
+        p = os.path.join(self.dir, "mu.dat")
+        with open(p, "w") as f:
+            f.write("# h\n0 0 1\n10 1 1\n20 2 1\n30 3 1\n# h\n20 2 2\n30 3 2\n40 4 2\n50 5")
+        d = an.read_ave_time(p)
+        np.testing.assert_array_equal(d[:, 0], [0, 10, 20, 30, 40])
+        np.testing.assert_array_equal(d[:, 2], [1, 1, 2, 2, 2])
+
+
+class TestSteady(unittest.TestCase):
+    def test_known_signal(self):
+        x = np.linspace(0, 10, 10001)
+        mu = np.where(x < 2, 5.0, -0.3 + 0.1 * np.sin(2 * np.pi * x))   # transient, then steady
+        mean, std = an.steady_stats(x, mu, 0.2)
+        self.assertAlmostEqual(mean, -0.3, places=3)
+        self.assertAlmostEqual(std, 0.1 / np.sqrt(2), places=3)
+
+    def test_start_fraction(self):
+        x = np.arange(100.0)
+        mu = x.copy()
+        mean, std = an.steady_stats(x, mu, 0.5)
+        self.assertAlmostEqual(mean, np.mean(np.arange(50.0, 100.0)))
+        self.assertAlmostEqual(std, np.std(np.arange(50.0, 100.0)))
+
+
+class TestPeakSpacing(unittest.TestCase):
+    def test_sawtooth(self):
+        x = np.arange(0, 55.575, 0.025)           # the 50 m/s sampling (10 steps)
+        med, sp = an.peak_spacing(x, stick_slip(x))
+        self.assertLess(abs(med - A_CG) / A_CG, 0.01)
+        self.assertGreaterEqual(len(sp), 60)
+
+    def test_noisy_sawtooth(self):
+        rng = np.random.default_rng(1)
+        x = np.arange(0, 30, 0.005)               # 10 m/s sampling
+        mu = stick_slip(x, amp=0.4) + 0.02 * rng.standard_normal(x.size)
+        med, sp = an.peak_spacing(x, mu)
+        self.assertLess(abs(med - A_CG) / A_CG, 0.01)
+        npk = len(sp) + 1
+        self.assertLessEqual(abs(npk - 30 / A_CG), 2)   # noise gives no extra peaks
+
+    def test_positive_signal(self):
+        x = np.arange(0, 20, 0.01)
+        med, _ = an.peak_spacing(x, -stick_slip(x))   # the paper's sign
+        self.assertLess(abs(med - A_CG) / A_CG, 0.01)
+
+    def test_flat(self):
+        med, sp = an.peak_spacing(np.arange(10.0), np.ones(10))
+        self.assertTrue(np.isnan(med))
+        self.assertEqual(sp, [])
+
+
+class TestTemperatures(unittest.TestCase):
+    def test_layer_rises(self):
+        t = np.linspace(0, 100, 101)
+        T = np.column_stack([np.full_like(t, 302.0), 300 + 12.7 * (t > 10), 302 + 0.01 * t])
+        r = an.layer_rises(t, T)
+        np.testing.assert_allclose(r, [0.0, 12.7, 0.01 * np.mean(t[t >= 80])])
+
+    def test_sigmoid_fit(self):
+        t = np.linspace(0, 1100, 300)             # ns, a 50 m/s slide
+        true = (302.0, 2.7, 150.0, 40.0)
+        T = an.sigmoid(t, *true)
+        p = an.fit_sigmoid(t, T)
+        np.testing.assert_allclose(p, true, rtol=1e-4)
+
+    def test_sigmoid_fit_noise(self):
+        rng = np.random.default_rng(2)
+        t = np.linspace(0, 1100, 400)
+        true = (300.0, 12.7, 80.0, 25.0)
+        T = an.sigmoid(t, *true) + 0.01 * rng.standard_normal(t.size)
+        p = an.fit_sigmoid(t, T)
+        np.testing.assert_allclose(p[:2], true[:2], rtol=2e-3)
+        np.testing.assert_allclose(p[2:], true[2:], rtol=3e-2)
+
+    def test_sigmoid_flat(self):
+        with self.assertRaises(RuntimeError):
+            an.fit_sigmoid(np.arange(10.0), np.full(10, 302.0))
+
+
+class TestVelocityFits(unittest.TestCase):
+    V = np.arange(10.0, 101.0, 10.0)
+
+    def test_exponential(self):
+        true = (0.25, 0.06, 0.05)
+        p = an.fit_exponential(self.V, an.exponential(self.V, *true))
+        np.testing.assert_allclose(p, true, rtol=1e-5)
+
+    def test_exponential_noise(self):
+        rng = np.random.default_rng(3)
+        true = (0.25, 0.06, 0.05)
+        mu = an.exponential(self.V, *true) + 1e-5 * rng.standard_normal(self.V.size)
+        p = an.fit_exponential(self.V, mu)
+        np.testing.assert_allclose(p, true, rtol=2e-2)
+
+    def test_tanh_paper(self):
+        pp = an.PAPER_TANH
+        true = (pp["a"], pp["b"], pp["c"], pp["d"])
+        p = an.fit_tanh(self.V, an.paper_tanh(self.V))
+        np.testing.assert_allclose(p, true, rtol=1e-4)
+
+    def test_tanh_other(self):
+        true = (0.2, 0.03, 0.05, 0.02)
+        V = np.arange(10.0, 101.0, 5.0)
+        p = an.fit_tanh(V, an.tanh_form(V, *true))
+        np.testing.assert_allclose(p, true, rtol=1e-4)
+
+    def test_paper_curve(self):
+        # mu(50) of the paper's fit is about 0.3
+        self.assertAlmostEqual(float(an.paper_tanh(50.0)), 0.30, delta=0.01)
+
+
+class TestRunDirectory(unittest.TestCase):
+    """analyze_single on a small synthetic run directory (figures and results.json)."""
+
+    def setUp(self):
+        self.dir = tempfile.mkdtemp()
+
+    def tearDown(self):
+        shutil.rmtree(self.dir)
+
+    def test_single(self):
+        run = os.path.join(self.dir, "case2_V50")
+        os.makedirs(run)
+        x = np.arange(0, 10.0, 0.025)
+        mu = stick_slip(x)
+        fn = np.full_like(x, 100.0)
+        with open(os.path.join(run, "mu.dat"), "w") as f:
+            f.write("# Time-averaged data for fix mu\n# TimeStep v_dist c_mu[1] ...\n")
+            for i, (xi, m) in enumerate(zip(x, mu)):
+                f.write("%d %g %g %g %g 0 %g 0 %g\n" % (10 * i, xi, m, m * 100, 100, m * 100,
+                                                        100))
+        t = x[::10] / 50 * 1e3
+        with open(os.path.join(run, "temps.dat"), "w") as f:
+            f.write("# Time-averaged data for fix temps\n# TimeStep v_dist c_T[1] ...\n")
+            for i, ti in enumerate(t):
+                T = [302, an.sigmoid(ti, 302, 2.7, 40, 10), an.sigmoid(ti, 302, 5, 40, 10),
+                     300 + 12.7 * (1 - np.exp(-ti / 20)), an.sigmoid(ti, 300, 9, 40, 10)]
+                T += [302 + k for k in range(8)]
+                f.write("%d %g %s\n" % (100 * i, x[::10][i], " ".join("%.6f" % v for v in T)))
+        out = os.path.join(self.dir, "an")
+        res = an.analyze_single(run, out, log=lambda *a: None)
+        r = res["runs"]["case2_V50"]
+        self.assertEqual((r["case"], r["V"]), (2, 50))
+        self.assertLess(r["mu_mean"], 0)
+        self.assertAlmostEqual(r["stick_slip_spacing_um"], A_CG, delta=0.01 * A_CG)
+        self.assertAlmostEqual(r["sigmoid_fits"]["L2"]["dT"], 2.7, delta=0.01)
+        self.assertEqual(r["hottest_layer"], "L4")
+        for name in ("fig2_mu.png", "fig4_layers.png", "fig5_regions.png", "results.json"):
+            self.assertTrue(os.path.isfile(os.path.join(out, name)), name)
+
+
+def main():
+    suite = unittest.defaultTestLoader.loadTestsFromModule(sys.modules[__name__])
+    result = unittest.TextTestRunner(verbosity=2).run(suite)
+    failed = len(result.failures) + len(result.errors)
+    passed = result.testsRun - failed - len(result.skipped)
+    print("%d passed, %d failed" % (passed, failed))
+    return 0 if failed == 0 and result.testsRun > 0 else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
