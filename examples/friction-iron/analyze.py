@@ -186,6 +186,12 @@ def sigmoid(t, T0, dT, t0, w):
     return T0 + dT / (1.0 + np.exp(z))
 
 
+def _sigmoid_jac(t, T0, dT, t0, w):
+    s = sigmoid(t, 0.0, 1.0, t0, w)
+    g = -dT * s * (1.0 - s) / w
+    return np.column_stack([np.ones_like(s), s, g, g * (np.asarray(t, dtype=float) - t0) / w])
+
+
 def fit_sigmoid(t, T):
     """Fit T(t) = T0 + dT / (1 + exp(-(t - t0)/w)); returns numpy array (T0, dT, t0, w).
     Raises RuntimeError where no fit is possible (a flat curve, too few points)."""
@@ -222,8 +228,8 @@ def fit_sigmoid(t, T):
     lo = [-np.inf, -np.inf, t[0] - span, wmin]
     hi = [np.inf, np.inf, t[-1] + span, 10 * span]
     try:
-        popt, _ = curve_fit(sigmoid, t, T, p0=p0, bounds=(lo, hi), maxfev=20000,
-                            x_scale=[scale, scale, span, span])
+        popt, _ = curve_fit(sigmoid, t, T, p0=p0, bounds=(lo, hi), jac=_sigmoid_jac,
+                            max_nfev=2000, x_scale=[scale, scale, span, span])
     except (RuntimeError, ValueError) as e:
         raise RuntimeError("fit_sigmoid: %s" % e)
     return popt
@@ -295,6 +301,16 @@ def fit_tanh(V, mu):
 # runs
 
 RUN_NAME = re.compile(r"^(?:case(?P<case>[123])|hold(?P<hold>\d+(?:\.\d+)?))_V(?P<V>\d+(?:\.\d+)?)$")
+
+
+def run_sort_key(name):
+    """case1_V50 < case2_V10 < case2_V20 < ... < hold200_V10 < hold250_V10 ..."""
+    m = RUN_NAME.match(name)
+    if not m:
+        return (2, 0, 0, name)
+    if m.group("case"):
+        return (0, int(m.group("case")), float(m.group("V")), name)
+    return (1, float(m.group("V")), float(m.group("hold")), name)
 
 
 def _num(s):
@@ -412,6 +428,9 @@ def analyze_run(run, start_fraction=0.2):
         out["T_rise"] = {c: float(v) for c, v in zip(TEMP_COLUMNS, rises)}
         out["T_plateau"] = {c: float(v) for c, v in zip(TEMP_COLUMNS, plat)}
         out["T_max"] = {c: float(v) for c, v in zip(TEMP_COLUMNS, temps.max(axis=0))}
+        # when each layer/region is hottest (G1..G4 should peak in turn as the slider passes)
+        out["T_max_time"] = {c: float(t[i]) for c, i in zip(TEMP_COLUMNS,
+                                                            np.argmax(temps, axis=0))}
         # the layer with the highest plateau; none while no layer has warmed (< 1 mK)
         out["hottest_layer"] = (LAYERS[int(np.argmax(plat[:5]))]
                                 if np.nanmax(np.abs(rises[:5])) > 1e-3 else None)
@@ -496,7 +515,7 @@ def fig_mu_velocity(sweep, extra, path):
                                                                       p["d"]))
     ax.plot(Vf, paper_tanh(Vf), "C2:", lw=2, label="paper: 0.1492 tanh(0.0781 V)+...")
     ax.set_xlabel("sliding velocity V (m/s)")
-    ax.set_ylabel("friction coefficient |mu|")
+    ax.set_ylabel("friction coefficient |mu|  (bars: std of mu over the slide)")
     ax.set_xlim(0, Vf.max())
     ax.legend(fontsize=7)
     fig.tight_layout()
@@ -511,12 +530,13 @@ def fig_layers(run, res, path, title=None):
     fig, ax = plt.subplots(figsize=(6.5, 4.2))
     fits = res.get("sigmoid_fits") or {}
     for j, c in enumerate(LAYERS):
-        ax.plot(t, T[:, 2 + j], "o", ms=2.5, color="C%d" % j, label=c)
+        ax.plot(t, T[:, 2 + j], "o", ms=3.5, mfc="none", mew=0.7, color="C%d" % j, label=c,
+                markevery=max(1, len(t) // 80))
         p = fits.get(c)
         if c != "L4" and p:                 # the paper: sigmoidal except L4
             tf = np.linspace(t.min(), t.max(), 400)
             ax.plot(tf, sigmoid(tf, p["T0"], p["dT"], p["t0"], p["w"]), "-", color="C%d" % j,
-                    lw=1)
+                    lw=1.5)
     ax.set_xlabel(xlabel)
     ax.set_ylabel("layer temperature (K)")
     ax.set_title(title or ("%s: layers (lines: sigmoid fits, none for L4)" % run["name"]),
@@ -552,7 +572,7 @@ def fig_mu_temperature(hold, path):
         ax.errorbar(d["T"], d["abs_mu"], yerr=d["std"], fmt="o-", capsize=3, color="C%d" % k,
                     label="V = %s m/s" % V)
     ax.set_xlabel("temperature of L2 (K)")
-    ax.set_ylabel("friction coefficient |mu|")
+    ax.set_ylabel("friction coefficient |mu|  (bars: std of mu over the slide)")
     ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=130)
@@ -585,8 +605,9 @@ def _partial(res):
 
 
 def analyze_study(study_dir, outdir, start_fraction=0.2, complete_only=False, log=print):
-    names = sorted(d for d in os.listdir(study_dir)
-                   if os.path.isdir(os.path.join(study_dir, d)) and RUN_NAME.match(d))
+    names = sorted((d for d in os.listdir(study_dir)
+                    if os.path.isdir(os.path.join(study_dir, d)) and RUN_NAME.match(d)),
+                   key=run_sort_key)
     runs, results = {}, {}
     for n in names:
         run = load_run(os.path.join(study_dir, n))
@@ -751,7 +772,7 @@ def print_study_summary(summary, log=print):
     log("%-14s %-5s %-6s %-5s %-9s %-9s %-8s %-9s %-8s %-8s %s" % (
         "run", "case", "V", "hold", "mu", "|mu|", "std", "spacing", "rise L4", "rise L2",
         "status"))
-    for n, r in sorted(summary["runs"].items()):
+    for n, r in sorted(summary["runs"].items(), key=lambda kv: run_sort_key(kv[0])):
         rise = r.get("T_rise") or {}
         log("%-14s %-5s %-6s %-5s %-9s %-9s %-8s %-9s %-8s %-8s %s" % (
             n, r["case"], r["V"], r["hold"] or "-", _fmt(r.get("mu_mean"), "%+.4f"),

@@ -60,7 +60,7 @@ FixTriboSPH::FixTriboSPH(LAMMPS *lmp, int narg, char **arg) :
   vector_flag = 1;
   size_vector = 2;
   global_freq = 1;
-  extvector = 1;
+  extvector = -1;    // internal energy extensive, CFL time step intensive
   extlist = new int[2]{1, 0};
   propid = std::string(id) + "_STATE";
   rateid = std::string(id) + "_RATES";
