@@ -1,14 +1,14 @@
 #!/usr/bin/env bash
 # The host LAMMPS: the right version, the PLUGIN package, its own liblammps (RPATH), and
 # auto-loading of the plugin from LAMMPS_PLUGIN_PATH.
-#   test_host.sh <lmp> <plugin dir>
+#   test_host.sh <lmp> <plugin dir> <LAMMPS version the plugin was compiled for>
 set -u
-lmp=$1 plugindir=$2
+lmp=$1 plugindir=$2 version=$3
 fail=0
 check() { if eval "$2"; then echo "ok: $1"; else echo "FAILED: $1"; fail=1; fi; }
 
 help=$("$lmp" -h)
-check "lmp reports LAMMPS 4 Feb 2025" 'grep -q "Large-scale Atomic/Molecular Massively Parallel Simulator - 4 Feb 2025" <<<"$help"'
+check "lmp reports LAMMPS $version" 'grep -q "Large-scale Atomic/Molecular Massively Parallel Simulator - $version" <<<"$help"'
 check "lmp lists the PLUGIN package" 'sed -n "/Installed packages:/,/^List of individual/p" <<<"$help" | grep -qw PLUGIN'
 libdir=$(cd "$(dirname "$lmp")/../lib" && pwd)
 check "lmp loads its own liblammps ($libdir)" 'ldd "$lmp" | grep liblammps | grep -q "$libdir"'
