@@ -31,7 +31,7 @@ using namespace FixConst;
 /* ---------------------------------------------------------------------- */
 
 FixTriboHeat::FixTriboHeat(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), dtv(0.0), have_prev(0), pending_store(0), idtemp0(-1), own_temperature(0), own_state(0), held_heat(0.0),
+    Fix(lmp, narg, arg), dtv(0.0), have_prev(0), pending_store(0), idtemp0(-1), own_state(0), held_heat(0.0),
     held_rate_prev(0.0), pair(nullptr), iface(nullptr)
 {
   if (narg < 4) utils::missing_cmd_args(FLERR, "fix tribo/heat", error);
@@ -93,7 +93,7 @@ void FixTriboHeat::post_constructor()
 {
   if (!modify->get_fix_by_id(propid)) {
     own_state = 1;
-    own_temperature = atom->temperature_flag ? 0 : 1;
+    const bool own_temperature = !atom->temperature_flag;
     TriboSPHUtil::add_property_fix(lmp, propid,
                                    own_temperature ? "temperature d_tribo_dtemp_prev ghost yes"
                                                    : "d_tribo_dtemp_prev ghost yes");

@@ -48,7 +48,6 @@ class FixTriboHeat : public Fix {
   int pending_store;
   int idtemp0;
   std::string propid;
-  int own_temperature;    // this fix created the temperature property
   int own_state;          // this fix created its property fix (else the user did, before read_data)
 
   struct Hold {

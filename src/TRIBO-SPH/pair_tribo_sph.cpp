@@ -35,7 +35,7 @@ enum { COMM_STRESS = 1, COMM_HEAT = 2 };
 
 PairTriboSPH::PairTriboSPH(LAMMPS *lmp) :
     Pair(lmp), rho0(nullptr), bulk(nullptr), shear(nullptr), matflag(nullptr), hcut(nullptr),
-    hzero(nullptr), nmax(0), drho(nullptr), dedt(nullptr), dsdt(nullptr), lgrad(nullptr),
+    nmax(0), drho(nullptr), dedt(nullptr), dsdt(nullptr), lgrad(nullptr),
     prep(nullptr), comm_mode(0), heat_on(0), fix_sph(nullptr), fix_heat(nullptr)
 {
   restartinfo = 1;
@@ -75,7 +75,6 @@ PairTriboSPH::~PairTriboSPH()
     memory->destroy(shear);
     memory->destroy(matflag);
     memory->destroy(hcut);
-    memory->destroy(hzero);
   }
 }
 
@@ -94,9 +93,8 @@ void PairTriboSPH::allocate()
   memory->create(shear, np1, "pair:shear");
   memory->create(matflag, np1, "pair:matflag");
   memory->create(hcut, np1, "pair:hcut");
-  memory->create(hzero, np1, "pair:hzero");
   for (int i = 0; i < np1; i++) {
-    rho0[i] = bulk[i] = shear[i] = hcut[i] = hzero[i] = 0.0;
+    rho0[i] = bulk[i] = shear[i] = hcut[i] = 0.0;
     matflag[i] = 0;
   }
 }
@@ -253,8 +251,8 @@ void PairTriboSPH::init_style()
   }
   for (int t = 1; t <= ntypes; t++) {
     if (!matflag[t]) continue;
-    hzero[t] = (mmax[t] > 0.0) ? smoothing_length(mmax[t], rho0[t], eta) : 0.0;
-    hcut[t] = hzero[t] * ((hmode == HADAPTIVE) ? hgrow : 1.0);
+    const double h0 = (mmax[t] > 0.0) ? smoothing_length(mmax[t], rho0[t], eta) : 0.0;
+    hcut[t] = h0 * ((hmode == HADAPTIVE) ? hgrow : 1.0);
   }
 
   neighbor->add_request(this);

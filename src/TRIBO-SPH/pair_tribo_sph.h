@@ -71,7 +71,6 @@ class PairTriboSPH : public Pair {
   double *rho0, *bulk, *shear;
   int *matflag;
   double *hcut;    // largest h an atom of the type may have (sets the neighbour cutoff)
-  double *hzero;    // h at the reference density for per-type mass (fixed mode)
 
   // per-atom scratch, sized nmax
   int nmax;
