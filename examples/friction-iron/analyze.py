@@ -362,7 +362,8 @@ def run_params(run_dir):
                     p["case"] = 3
                 elif tsub:
                     p["case"] = 2
-                if re.search(r"variable slide equal 2\*", text):
+                # the echo of the command the quick branch executes (not the if line itself)
+                if re.search(r"^\s*variable\s+slide\s+equal\s+2\*[0-9.]+\s*$", text, re.M):
                     p["quick"] = 1
     return p
 
