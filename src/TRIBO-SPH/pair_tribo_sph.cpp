@@ -28,7 +28,7 @@ using namespace LAMMPS_NS;
 using namespace TriboSPH;
 
 // layout of the per-atom prep record
-enum { PA0 = 0, PH = 6, PC, PM, PK, PT, PRHO, NPREP };
+enum { PA0 = 0, PH = 6, PC, PM, PK, PT, PRHO, PVOL, NPREP };
 enum { COMM_STRESS = 1, COMM_HEAT = 2 };
 
 /* ---------------------------------------------------------------------- */
@@ -343,6 +343,7 @@ void PairTriboSPH::prepare_atoms(int nall)
     pi[PC] = sound_speed_of(itype, rhoi);
     pi[PM] = mi;
     pi[PRHO] = rhoi;
+    pi[PVOL] = mi / rhoi;
     if (heat_on) {
       pi[PT] = temp[i];
       pi[PK] = fix_heat->conductivity(temp[i]);
@@ -440,7 +441,7 @@ template <int EVFLAG, int STRESS, int HEAT, int NEWTON> void PairTriboSPH::eval(
       const double hij = 0.5 * (hi + pj[PH]);
       if (rsq >= kcutsq * hij * hij) continue;
 
-      const double fk = kernel_f(rsq, hij);    // grad_i W_ij = fk * dx
+      const double fk = kernel_f_inv(rsq, 1.0 / hij);    // grad_i W_ij = fk * dx
       const double dv[3] = {vxi - v[j][0], vyi - v[j][1], vzi - v[j][2]};
       const double vdotr = dv[0] * dx[0] + dv[1] * dx[1] + dv[2] * dx[2];
       const double mj = pj[PM], rhoj = pj[PRHO];
@@ -482,7 +483,7 @@ template <int EVFLAG, int STRESS, int HEAT, int NEWTON> void PairTriboSPH::eval(
       if (STRESS) {
         for (int a = 0; a < 3; a++)
           for (int b = 0; b < 3; b++) outer[3 * a + b] = fk * dv[a] * dx[b];
-        const double vj = mj / rhoj;
+        const double vj = pj[PVOL];
         for (int k = 0; k < 9; k++) li[k] -= vj * outer[k];
       }
 
@@ -493,7 +494,7 @@ template <int EVFLAG, int STRESS, int HEAT, int NEWTON> void PairTriboSPH::eval(
         drho[j] += mi * frho;
         dedt[j] += dej;
         if (STRESS) {
-          const double vi = mi / rhoi;
+          const double vi = pi[PVOL];
           double *lj = lgrad[j];
           for (int k = 0; k < 9; k++) lj[k] -= vi * outer[k];
         }

@@ -33,12 +33,19 @@ inline double kernel_dwdr(double r, double h)
   return -2.0 * q * (3.5 - q2) * std::exp(-q2) * INV_PI32 / (h2 * h2);
 }
 
-// (1/r) dW/dr from r^2, so that grad_i W_ij = kernel_f(r_ij^2, h) * (x_i - x_j) needs no sqrt.
+// (1/r) dW/dr from r^2 and 1/h, so that grad_i W_ij = kernel_f_inv(r_ij^2, 1/h) (x_i - x_j)
+// needs neither a sqrt nor a division
+inline double kernel_f_inv(double rsq, double hinv)
+{
+  const double hinv2 = hinv * hinv;
+  const double q2 = rsq * hinv2;
+  return -2.0 * (3.5 - q2) * std::exp(-q2) * INV_PI32 * hinv2 * hinv2 * hinv;
+}
+
+// the same from h
 inline double kernel_f(double rsq, double h)
 {
-  const double hinv2 = 1.0 / (h * h);
-  const double q2 = rsq * hinv2;
-  return -2.0 * (3.5 - q2) * std::exp(-q2) * INV_PI32 * hinv2 * hinv2 / h;
+  return kernel_f_inv(rsq, 1.0 / h);
 }
 
 }    // namespace TriboSPH
