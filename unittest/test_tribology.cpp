@@ -387,3 +387,79 @@ TEST_F(SlideTest, ReproducibleAcrossRanksNewtonAndRestart)
   compare(first, "restart at mid-slide");
   if (lmp->comm->me == 0) std::remove("slide.restart");
 }
+
+// spring virial with fix_modify virial yes, over the unwrapped positions, in the convention of
+// stock fix efield: xx, yy, zz = x F_x, y F_y, z F_z; xy, xz, yz = F_x y, F_x z, F_y z
+TEST_F(LammpsTest, SpringVirialByHand)
+{
+  cmds({"units micro", "atom_style atomic", "atom_modify map array", "boundary p p p",
+        "region box block 0 10 0 10 0 10", "create_box 1 box",
+        "create_atoms 1 single 2 3 4 units box", "mass 1 5.0", "pair_style zero 1.0",
+        "pair_coeff * *", "fix pt all tribo/pt k 3.0", "fix_modify pt virial yes",
+        "displace_atoms all move 0.5 -0.2 0.1 units box", "compute p all pressure NULL virial",
+        "thermo_style custom step c_p[*]", "run 0 post no"});
+  auto *c = lmp->modify->get_compute_by_id("p");
+  c->compute_vector();
+  const double x[3] = {2.5, 2.8, 4.1}, f[3] = {-1.5, 0.6, -0.3}, vol = 1000.0;
+  const double nktv2p = lmp->force->nktv2p;
+  const double w[6] = {x[0] * f[0], x[1] * f[1], x[2] * f[2], f[0] * x[1], f[0] * x[2], f[1] * x[2]};
+  for (int k = 0; k < 6; k++) EXPECT_NEAR(c->vector[k], w[k] / vol * nktv2p, 1e-12) << k;
+}
+
+// mean temperatures of groups: plain, mass- and heat-capacity-weighted, by hand
+TEST_F(LammpsTest, GroupTemperaturesByHand)
+{
+  cmds({"units micro", "atom_style atomic", "atom_modify map array", "boundary f f f",
+        "region box block -5 5 -5 5 -5 5", "create_box 2 box",
+        "create_atoms 1 single 0 0 0 units box", "create_atoms 2 single 3 0 0 units box",
+        "create_atoms 2 single 0 3 0 units box", "mass 1 2.0", "mass 2 6.0",
+        "comm_modify vel yes", "pair_style tribo/sph", "pair_coeff 1 1 7.86 1.075e8 5.25e7",
+        "pair_coeff 2 2 7.86 1.075e8 5.25e7", "fix sph all tribo/sph",
+        "fix heat all tribo/heat Fe.thermal", "set atom 1 temperature 300",
+        "set atom 2 temperature 400", "set atom 3 temperature 600", "group two type 2",
+        "compute plain all tribo/temp all two", "compute mass all tribo/temp all two weight mass",
+        "compute heat all tribo/temp two weight heat",
+        "thermo_style custom step c_plain[*] c_mass[*] c_heat[*]", "run 0 post no"});
+  auto value = [&](const char *id, int k) {
+    auto *c = lmp->modify->get_compute_by_id(id);
+    c->compute_vector();
+    return c->vector[k];
+  };
+  EXPECT_NEAR(value("plain", 0), (300.0 + 400.0 + 600.0) / 3.0, 1e-12);
+  EXPECT_NEAR(value("plain", 1), 500.0, 1e-12);
+  EXPECT_NEAR(value("mass", 0), (2.0 * 300.0 + 6.0 * 400.0 + 6.0 * 600.0) / 14.0, 1e-12);
+  const double c400 = 490.4, c600 = 573.9;    // potentials/Fe.thermal
+  EXPECT_NEAR(value("heat", 0), (c400 * 400.0 + c600 * 600.0) / (c400 + c600), 1e-10);
+}
+
+// contact conduction of tribo/interface equals the SPH conduction term for the same pair
+TEST_F(LammpsTest, ContactConductionMatchesSPHConduction)
+{
+  auto rate = [&](const std::string &pair, const std::vector<std::string> &coeffs) {
+    cmds({"units micro", "atom_style atomic", "atom_modify map array", "boundary f f f",
+          "region box block -5 5 -5 5 -5 5", "create_box 2 box",
+          "create_atoms 1 single 0 0 0 units box", "create_atoms 2 single 0.8 0.3 0 units box",
+          "mass * 5.0", "comm_modify vel yes", "pair_style " + pair});
+    cmds(coeffs);
+    cmds({"fix sph all tribo/sph", "fix heat all tribo/heat Fe.thermal",
+          "set atom 1 temperature 320", "set atom 2 temperature 380", "run 0 post no"});
+    const double *dt0 = dvec("tribo_dtemp_prev");
+    double mine = 0.0, all;
+    for (int i = 0; i < lmp->atom->nlocal; i++)
+      if (lmp->atom->tag[i] == 1) mine = dt0[i];
+    MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    close();
+    open();
+    return all;
+  };
+  const double sph = rate("tribo/sph", {"pair_coeff 1 1 7.86 1.075e8 5.25e7",
+                                        "pair_coeff 2 2 7.86 1.075e8 5.25e7", "pair_coeff 1 2"});
+  const std::vector<std::string> hybrid = {
+      "pair_coeff 1 1 tribo/sph 7.86 1.075e8 5.25e7", "pair_coeff 2 2 tribo/sph 7.86 1.075e8 5.25e7",
+      "pair_coeff 1 2 tribo/interface 0 0 0 0.1"};
+  const double contact = rate("hybrid/overlay tribo/sph tribo/interface conduction yes", hybrid);
+  const double none = rate("hybrid/overlay tribo/sph tribo/interface conduction no", hybrid);
+  EXPECT_GT(sph, 0.0);    // the cold atom warms
+  EXPECT_NEAR(contact / sph, 1.0, 1e-12);
+  EXPECT_EQ(none, 0.0);
+}
