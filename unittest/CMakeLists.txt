@@ -97,3 +97,11 @@ if(EXISTS /usr/bin/python3)
   add_test(NAME test_analysis COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_analysis.py)
   set_tests_properties(test_analysis PROPERTIES ENVIRONMENT "MPLBACKEND=Agg")
 endif()
+
+# the paper's scene, quick variant, on 2 ranks (about 35 s here)
+if(LAMMPS_BINARY AND EXISTS /usr/bin/python3)
+  add_test(NAME test_scene_quick COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_scene_quick.py
+                                         ${LAMMPS_BINARY} $<TARGET_FILE_DIR:tribosphplugin>
+                                         ${CMAKE_SOURCE_DIR}/potentials)
+  set_tests_properties(test_scene_quick PROPERTIES ENVIRONMENT "MPLBACKEND=Agg" TIMEOUT 900)
+endif()
