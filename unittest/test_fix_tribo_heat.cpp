@@ -43,6 +43,25 @@ class HeatTest : public LammpsTest {
           "group frozen empty", "fix sph frozen tribo/sph", "fix heat all tribo/heat " + table,
           "set type 1 temperature 300", "set type 2 temperature 400"});
   }
+  // du/dt of atom 1 of a pair of particles 0.9 um apart at temperatures t1 and t2, with the
+  // fix tribo/heat arguments given; leaves a fresh instance behind
+  double pair_rate(const std::string &heatargs, double t1, double t2)
+  {
+    cmds({"units micro", "atom_style atomic", "boundary f f f", "region box block -5 5 -5 5 -5 5",
+          "create_box 1 box", "create_atoms 1 single 0 0 0 units box",
+          "create_atoms 1 single 0.9 0 0 units box", "mass 1 5.0", "comm_modify vel yes",
+          "pair_style tribo/sph", "pair_coeff 1 1 7.86 1.075e8 5.25e7", "fix sph all tribo/sph",
+          "fix heat all tribo/heat " + heatargs, fmt::format("set atom 1 temperature {}", t1),
+          fmt::format("set atom 2 temperature {}", t2), "run 0 post no"});
+    const double *de = dvec("tribo_de_prev");
+    double mine = 0.0, all;
+    for (int i = 0; i < lmp->atom->nlocal; i++)
+      if (lmp->atom->tag[i] == 1) mine = de[i];
+    MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    close();
+    open();
+    return all;
+  }
   // L2 error of T against the two-interface erf solution, relative to the 100 K step
   double erf_error(double len, double a, double time)
   {
@@ -131,61 +150,22 @@ TEST_F(HeatTest, IronTableSetsConductivity)
 {
   // one hot and one cold particle: the energy flux is proportional to 4 k_i k_j/(k_i + k_j)
   // with k from potentials/Fe.thermal at each particle's temperature
-  double rate[2];
-  int n = 0;
-  for (const char *table : {"Fe.thermal", "const80"}) {
-    if (n) {
-      close();
-      open();
-    }
-    if (std::string(table) == "const80") {
-      write_constant_table("constant.thermal");
-      table = "constant.thermal";
-    }
-    cmds({"units micro", "atom_style atomic", "boundary f f f", "region box block -5 5 -5 5 -5 5",
-          "create_box 1 box", "create_atoms 1 single 0 0 0 units box",
-          "create_atoms 1 single 0.9 0 0 units box", "mass 1 5.0", "comm_modify vel yes",
-          "pair_style tribo/sph", "pair_coeff 1 1 7.86 1.075e8 5.25e7", "fix sph all tribo/sph",
-          std::string("fix heat all tribo/heat ") + table, "set atom 1 temperature 350",
-          "set atom 2 temperature 650", "run 0 post no"});
-    const double *de = dvec("tribo_de_prev");
-    double mine = 0.0;
-    for (int i = 0; i < lmp->atom->nlocal; i++)
-      if (lmp->atom->tag[i] == 1) mine = de[i];
-    MPI_Allreduce(&mine, &rate[n], 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
-    n++;
-  }
+  write_constant_table("constant.thermal");
+  const double iron = pair_rate("Fe.thermal", 350.0, 650.0);
+  const double flat = pair_rate("constant.thermal", 350.0, 650.0);
   const double k1 = 74.4, k2 = 54.7 + 0.5 * (48.8 - 54.7);    // table at 350 K and 650 K
   const double expect = (4.0 * k1 * k2 / (k1 + k2)) / (2.0 * KAPPA);
   if (lmp->comm->me == 0) std::remove("constant.thermal");
-  EXPECT_GT(rate[0], 0.0);    // the cold particle gains heat
-  EXPECT_NEAR(rate[0] / rate[1], expect, 1e-12);
+  EXPECT_GT(iron, 0.0);    // the cold particle gains heat
+  EXPECT_NEAR(iron / flat, expect, 1e-12);
 }
 
 TEST_F(HeatTest, NearestLookupTakesTheClosestRow)
 {
   // the paper's rule: kappa at 640 K is the 600 K row (54.7), linear gives 54.7 - 0.4 * 5.9
-  double rate[2];
-  int n = 0;
-  for (const char *mode : {"nearest", "linear"}) {
-    if (n) {
-      close();
-      open();
-    }
-    cmds({"units micro", "atom_style atomic", "boundary f f f", "region box block -5 5 -5 5 -5 5",
-          "create_box 1 box", "create_atoms 1 single 0 0 0 units box",
-          "create_atoms 1 single 0.9 0 0 units box", "mass 1 5.0", "comm_modify vel yes",
-          "pair_style tribo/sph", "pair_coeff 1 1 7.86 1.075e8 5.25e7", "fix sph all tribo/sph",
-          std::string("fix heat all tribo/heat Fe.thermal lookup ") + mode,
-          "set atom 1 temperature 640", "set atom 2 temperature 640.001", "run 0 post no"});
-    const double *de = dvec("tribo_de_prev");
-    double mine = 0.0;
-    for (int i = 0; i < lmp->atom->nlocal; i++)
-      if (lmp->atom->tag[i] == 1) mine = de[i];
-    MPI_Allreduce(&mine, &rate[n], 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
-    n++;
-  }
-  EXPECT_NEAR(rate[0] / rate[1], 54.7 / (54.7 - 0.4 * 5.9), 1e-6);
+  const double nearest = pair_rate("Fe.thermal lookup nearest", 640.0, 640.001);
+  const double linear = pair_rate("Fe.thermal lookup linear", 640.0, 640.001);
+  EXPECT_NEAR(nearest / linear, 54.7 / (54.7 - 0.4 * 5.9), 1e-6);
 }
 
 TEST_F(HeatTest, HeldGroupStaysAndEnergyIsAccounted)

@@ -7,6 +7,7 @@
 //   test_yaml_styles file.yaml          run the comparisons
 //   test_yaml_styles -g file.yaml       regenerate the references in file.yaml
 
+#include "test_runner.h"
 #include "tribo_test.h"
 
 #include "comm.h"
@@ -251,28 +252,14 @@ TEST_F(YamlStyle, DataFileRoundTrip)
 
 int main(int argc, char **argv)
 {
-  MPI_Init(&argc, &argv);
-  ::testing::InitGoogleTest(&argc, argv);
-  for (int i = 1; i < argc; i++) {
-    if (std::string(argv[i]) == "-g")
-      generate = true;
-    else
-      yaml_file = argv[i];
-  }
-  int me;
-  MPI_Comm_rank(MPI_COMM_WORLD, &me);
-  if (yaml_file.empty()) {
-    if (me == 0) std::fprintf(stderr, "usage: test_yaml_styles [-g] file.yaml\n");
-    MPI_Finalize();
-    return 1;
-  }
-  if (me != 0) {
-    auto &listeners = ::testing::UnitTest::GetInstance()->listeners();
-    delete listeners.Release(listeners.default_result_printer());
-  }
-  const int rv = RUN_ALL_TESTS();
-  int all;
-  MPI_Allreduce(&rv, &all, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-  MPI_Finalize();
-  return all;
+  return run_tests_with_mpi(argc, argv, [](int n, char **args, int me) {
+    for (int i = 1; i < n; i++) {
+      if (std::string(args[i]) == "-g")
+        generate = true;
+      else
+        yaml_file = args[i];
+    }
+    if (yaml_file.empty() && me == 0) std::fprintf(stderr, "usage: test_yaml_styles [-g] file.yaml\n");
+    return !yaml_file.empty();
+  });
 }
