@@ -69,6 +69,8 @@ TEST_F(BadInput, FixTriboSPHMissingTwiceOrBad)
   EXPECT_LMP_ERROR(cmd("run 0"), "needs exactly one fix tribo/sph \\(found 0\\)");
   EXPECT_LMP_ERROR(cmd("fix sph all tribo/sph courant 2"), "courant must be in \\(0,1\\]");
   EXPECT_LMP_ERROR(cmd("fix sph all tribo/sph nonsense"), "Unknown fix tribo/sph keyword 'nonsense'");
+  EXPECT_LMP_ERROR(cmd("fix sph all tribo/sph adapt maybe"), "Expected boolean");
+  EXPECT_LMP_ERROR(cmd("fix sph all tribo/sph adapt"), "fix tribo/sph adapt");
   cmd("fix sph all tribo/sph");
   EXPECT_LMP_ERROR(cmd("fix sph2 all tribo/sph"), "may be defined only once \\(fix sph exists\\)");
 }

@@ -4,6 +4,8 @@
 #include "tribo_test.h"
 
 #include "comm.h"
+#include "fix.h"
+#include "modify.h"
 #include "update.h"
 
 #include <cmath>
@@ -63,7 +65,7 @@ class SolidTest : public LammpsTest {
 TEST_F(SolidTest, IsolatedBlockConservesMomentumAndEnergy)
 {
   cmds(block(8, 8, 8, "f f f", "viscosity 0 0"));
-  // a smooth breathing mode plus a shear mode; dt = 0.075 of the CFL estimate (at 0.15 the
+  // a smooth breathing mode plus a shear mode; dt = 5e-6 us = 0.023 h/c (at 1e-5 us the
   // deviation is 2e-4: the energy error of the predictor-corrector falls as dt^3)
   cmds({"variable vx atom 2.0*sin(PI*(x-3.5*0.855)/(7*0.855))",
         "variable vy atom 1.0*sin(PI*(z-3.5*0.855)/(7*0.855))", "velocity all set v_vx v_vy 0",
@@ -235,4 +237,25 @@ TEST_F(SolidTest, RestartContinuesExactly)
   // the solid must have changed, or the test proves nothing
   EXPECT_GT(std::fabs(straight[7]), 0.0);
   EXPECT_GT(std::fabs(straight[14] - 300.0), 0.0);
+}
+
+// adapt yes: a user who sets no time step (micro's default is 2 us, 30,000 x too large) gets
+// the CFL estimate at setup and after every step, and the run stays stable
+TEST_F(SolidTest, AdaptiveTimeStepFromCFL)
+{
+  auto cmdsv = block(6, 6, 6, "f f f");
+  cmdsv.back() = "fix sph all tribo/sph adapt yes";
+  cmds(cmdsv);
+  cmds({"velocity all create 20.0 99 dist gaussian units box", "run 0 post no"});
+  const double e0 = kinetic() + internal();
+  cmd("run 300 post no");
+  auto *fix = lmp->modify->get_fix_by_id("sph");
+  const double dtcfl = fix->compute_vector(1);
+  const double drift = std::fabs(kinetic() + internal() - e0) / e0;
+  if (lmp->comm->me == 0)
+    std::printf("[ measured ] adaptive dt %.4g (CFL estimate %.4g), energy change %.2e over 300 steps\n",
+                lmp->update->dt, dtcfl, drift);
+  EXPECT_LT(lmp->update->dt, 1e-4);
+  EXPECT_NEAR(lmp->update->dt, dtcfl, 0.05 * dtcfl);
+  EXPECT_LT(drift, 1e-2);
 }

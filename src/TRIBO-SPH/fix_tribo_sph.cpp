@@ -17,6 +17,7 @@
 #include "force.h"
 #include "group.h"
 #include "modify.h"
+#include "output.h"
 #include "pair_tribo_sph.h"
 #include "tribo_sph_util.h"
 #include "update.h"
@@ -36,7 +37,7 @@ static constexpr char RATE_PROPS[] = "d_tribo_drho_prev d_tribo_de_prev d2_tribo
 /* ---------------------------------------------------------------------- */
 
 FixTriboSPH::FixTriboSPH(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), courant(0.3), have_prev(0), pending_store(0), irho(-1), ie(-1), is(-1), idrho0(-1),
+    Fix(lmp, narg, arg), courant(0.15), adapt(0), have_prev(0), pending_store(0), irho(-1), ie(-1), is(-1), idrho0(-1),
     ide0(-1), ids0(-1), if0(-1), pair(nullptr)
 {
   if (!modify->get_fix_by_style("^tribo/sph$").empty())
@@ -50,6 +51,10 @@ FixTriboSPH::FixTriboSPH(LAMMPS *lmp, int narg, char **arg) :
       courant = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (courant <= 0.0 || courant > 1.0)
         error->all(FLERR, "Fix tribo/sph courant must be in (0,1], got {}", courant);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "adapt") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix tribo/sph adapt", error);
+      adapt = utils::logical(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
     } else
       error->all(FLERR, "Unknown fix tribo/sph keyword '{}'", arg[iarg]);
@@ -94,7 +99,7 @@ void FixTriboSPH::post_constructor()
 
 int FixTriboSPH::setmask()
 {
-  return INITIAL_INTEGRATE | FINAL_INTEGRATE;
+  return INITIAL_INTEGRATE | FINAL_INTEGRATE | (adapt ? END_OF_STEP : 0);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -145,7 +150,12 @@ void FixTriboSPH::init()
 
 void FixTriboSPH::setup(int /*vflag*/)
 {
-  const double dtcfl = cfl_estimate();
+  double dtcfl = cfl_estimate();
+  // with adapt yes the run starts at the CFL estimate, whatever timestep said
+  if (adapt && dtcfl < 1.0e300) {
+    set_timestep(dtcfl);
+    dtcfl = cfl_estimate();
+  }
   if (comm->me == 0 && dtcfl >= 1.0e300) {
     utils::logmesg(lmp, "Fix tribo/sph: no atoms to integrate in group {}; no CFL estimate\n",
                    group->names[igroup]);
@@ -337,6 +347,32 @@ double FixTriboSPH::cfl_estimate()
   double all;
   MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_MIN, world);
   return all;
+}
+
+/* ----------------------------------------------------------------------
+   adapt yes: the next step uses the CFL estimate of the current state
+------------------------------------------------------------------------- */
+
+void FixTriboSPH::end_of_step()
+{
+  if (!adapt) return;
+  const double dtcfl = cfl_estimate();
+  if (dtcfl < 1.0e300) set_timestep(dtcfl);
+}
+
+/* ----------------------------------------------------------------------
+   change the time step for LAMMPS and every style that depends on it, as fix dt/reset does
+------------------------------------------------------------------------- */
+
+void FixTriboSPH::set_timestep(double dtnew)
+{
+  if (dtnew == update->dt) return;
+  update->update_time();
+  update->dt = dtnew;
+  update->dt_default = 0;
+  if (force->pair) force->pair->reset_dt();
+  for (auto &ifix : modify->get_fix_list()) ifix->reset_dt();
+  output->reset_dt();
 }
 
 /* ---------------------------------------------------------------------- */

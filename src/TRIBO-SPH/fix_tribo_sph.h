@@ -30,6 +30,7 @@ class FixTriboSPH : public Fix {
   void setup(int) override;
   void initial_integrate(int) override;
   void final_integrate() override;
+  void end_of_step() override;
   void reset_dt() override;
   double compute_vector(int) override;
   void write_restart(FILE *) override;
@@ -45,6 +46,7 @@ class FixTriboSPH : public Fix {
 
  protected:
   double dtv, courant;
+  int adapt;    // set the time step to the CFL estimate at setup and after every step
   int have_prev;    // the rates of the last step are stored (they travel in restart files)
   int pending_store;    // store the setup rates at the first step
   int irho, ie, is, idrho0, ide0, ids0, if0;
@@ -55,6 +57,7 @@ class FixTriboSPH : public Fix {
   void find_state();
   void store_rates();
   void check_state();
+  void set_timestep(double);
 };
 
 }    // namespace LAMMPS_NS
