@@ -5,6 +5,9 @@
 
 #include "tribo_test.h"
 
+#include "compute.h"
+#include "modify.h"
+
 #include <Eigen/Dense>
 #include <cmath>
 #include <map>
@@ -219,3 +222,71 @@ INSTANTIATE_TEST_SUITE_P(
       return std::string(o.newton ? "NewtonOn" : "NewtonOff") + (o.adaptive ? "Adaptive" : "Fixed") +
           (o.stress ? "Stress" : "NoStress") + (o.heat ? "Heat" : "NoHeat");
     });
+
+// tribo/sph/omp (package omp 2) equals tribo/sph: forces, rates and virial of one evaluation
+// to 1e-12 (only the order of the sums differs)
+class PairOMP : public TriboTest::LammpsTest, public ::testing::WithParamInterface<const char *> {
+ protected:
+  static constexpr int NV = 7;    // f (3), d rho/dt, du/dt, dS_xx/dt, dS_xy/dt
+  std::vector<double> run_block(const std::string &style, const std::string &newton)
+  {
+    if (style == "tribo/sph/omp") cmd("package omp 2");
+    cmds({"units micro", "atom_style atomic", "atom_modify map array", "boundary p p f",
+          "newton " + newton, "lattice sc 0.855", "region box block 0 6 0 6 -0.5 5.5",
+          "create_box 1 box", "create_atoms 1 box", "mass 1 4.9128", "comm_modify vel yes"});
+    cmds({"pair_style " + style, "pair_coeff 1 1 7.86 1.075e8 5.25e7", "fix sph all tribo/sph",
+          "fix heat all tribo/heat Fe.thermal", "variable t atom 300+20*sin(x)*cos(y)",
+          "set group all temperature v_t", "variable r atom 7.86*(1+0.03*sin(2*x+z))",
+          "set group all d_tribo_rho v_r", "velocity all create 300.0 17 loop geom units box",
+          "compute p all pressure NULL virial", "thermo_style custom step c_p[*]",
+          "run 0 post no"});
+    const int n = 216;
+    std::vector<double> s(NV * n, 0.0), all(s.size());
+    const double *drho = dvec("tribo_drho_prev");
+    const double *de = dvec("tribo_de_prev");
+    double **ds = darr("tribo_ds_prev");
+    for (int i = 0; i < lmp->atom->nlocal; i++) {
+      double *p = &s[NV * (lmp->atom->tag[i] - 1)];
+      for (int k = 0; k < 3; k++) p[k] = lmp->atom->f[i][k];
+      p[3] = drho[i];
+      p[4] = de[i];
+      p[5] = ds[i][0];
+      p[6] = ds[i][3];
+    }
+    MPI_Allreduce(s.data(), all.data(), (int) s.size(), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    auto *c = lmp->modify->get_compute_by_id("p");
+    c->compute_vector();
+    for (int k = 0; k < 6; k++) all.push_back(c->vector[k]);
+    close();
+    open();
+    return all;
+  }
+};
+
+TEST_P(PairOMP, EqualsSerial)
+{
+  const auto serial = run_block("tribo/sph", GetParam());
+  const auto omp = run_block("tribo/sph/omp", GetParam());
+  ASSERT_EQ(serial.size(), omp.size());
+  // one scale for the three force components (their sums cancel to different degrees), one
+  // for each rate, one for the virial
+  const size_t nv = NV, natoms = 216;
+  std::vector<double> scale(nv + 1, 1e-300);
+  for (size_t k = 0; k < nv * natoms; k++) {
+    const size_t c = (k % nv < 3) ? 0 : k % nv;
+    scale[c] = std::max(scale[c], std::fabs(serial[k]));
+  }
+  scale[1] = scale[2] = scale[0];
+  for (size_t k = nv * natoms; k < serial.size(); k++) scale[nv] = std::max(scale[nv], std::fabs(serial[k]));
+  ASSERT_GT(scale[0], 0.0);
+  ASSERT_GT(scale[5], 0.0);
+  for (size_t k = 0; k < serial.size(); k++) {
+    const double sc = (k < nv * natoms) ? scale[k % nv] : scale[nv];
+    EXPECT_NEAR(omp[k], serial[k], 1e-12 * sc) << "value " << k;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Newton, PairOMP, ::testing::Values("on", "off"),
+                         [](const ::testing::TestParamInfo<const char *> &i) {
+                           return std::string("Newton") + (i.param[1] == 'n' ? "On" : "Off");
+                         });

@@ -113,7 +113,7 @@ int FixTriboHeat::setmask()
 void FixTriboHeat::init()
 {
   idtemp0 = TriboSPHUtil::custom_index(lmp, "tribo_dtemp_prev", 0);
-  pair = dynamic_cast<PairTriboSPH *>(force->pair_match("^tribo/sph$", 0, 0));
+  pair = dynamic_cast<PairTriboSPH *>(force->pair_match("^tribo/sph", 0, 0));
   if (!pair) error->all(FLERR, "Fix tribo/heat needs pair style tribo/sph (alone or in a hybrid)");
   // friction heat and contact conduction, if the scene has interface springs
   iface = dynamic_cast<PairTriboInterface *>(force->pair_match("^tribo/interface$", 0, 0));

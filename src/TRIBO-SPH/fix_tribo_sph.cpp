@@ -135,7 +135,7 @@ double *FixTriboSPH::internal_energy() const
 void FixTriboSPH::init()
 {
   find_state();
-  pair = dynamic_cast<PairTriboSPH *>(force->pair_match("^tribo/sph$", 0, 0));
+  pair = dynamic_cast<PairTriboSPH *>(force->pair_match("^tribo/sph", 0, 0));
   if (!pair) error->all(FLERR, "Fix tribo/sph needs pair style tribo/sph (alone or in a hybrid)");
   dtv = update->dt;
 

@@ -160,7 +160,7 @@ void PairTriboInterface::init_style()
     error->all(FLERR, "Pair style tribo/interface needs the velocities of ghost atoms for the "
                       "friction heat: use 'comm_modify vel yes' (or 'heat none')");
 
-  sph = dynamic_cast<PairTriboSPH *>(force->pair_match("^tribo/sph$", 0, 0));
+  sph = dynamic_cast<PairTriboSPH *>(force->pair_match("^tribo/sph", 0, 0));
   auto heatfixes = modify->get_fix_by_style("^tribo/heat$");
   fix_heat = heatfixes.empty() ? nullptr : dynamic_cast<FixTriboHeat *>(heatfixes[0]);
   auto sphfixes = modify->get_fix_by_style("^tribo/sph$");

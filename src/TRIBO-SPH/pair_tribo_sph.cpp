@@ -356,8 +356,19 @@ void PairTriboSPH::prepare_atoms(int nall)
 void PairTriboSPH::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-  grow_scratch();
+  start_pass();
+  Accum acc = {atom->f, drho, dedt, lgrad, virial, vatom};
+  eval_range(0, list->inum, acc);
+  finish_rates();
+}
 
+/* ----------------------------------------------------------------------
+   before the pass: ghost state, derived per-atom quantities, zeroed accumulators
+------------------------------------------------------------------------- */
+
+void PairTriboSPH::start_pass()
+{
+  grow_scratch();
   comm_mode = (stress_flag ? COMM_STRESS : 0) | (heat_on ? COMM_HEAT : 0);
   comm->forward_comm(this);
 
@@ -368,29 +379,14 @@ void PairTriboSPH::compute(int eflag, int vflag)
   if (stress_flag)
     for (int i = 0; i < nzero; i++)
       for (int k = 0; k < 9; k++) lgrad[i][k] = 0.0;
+}
 
-  // the switched-off physics costs nothing: one instantiation per combination
-  const int key = (evflag ? 8 : 0) | (stress_flag ? 4 : 0) | (heat_on ? 2 : 0) |
-      (force->newton_pair ? 1 : 0);
-  switch (key) {
-    case 0: eval<0, 0, 0, 0>(); break;
-    case 1: eval<0, 0, 0, 1>(); break;
-    case 2: eval<0, 0, 1, 0>(); break;
-    case 3: eval<0, 0, 1, 1>(); break;
-    case 4: eval<0, 1, 0, 0>(); break;
-    case 5: eval<0, 1, 0, 1>(); break;
-    case 6: eval<0, 1, 1, 0>(); break;
-    case 7: eval<0, 1, 1, 1>(); break;
-    case 8: eval<1, 0, 0, 0>(); break;
-    case 9: eval<1, 0, 0, 1>(); break;
-    case 10: eval<1, 0, 1, 0>(); break;
-    case 11: eval<1, 0, 1, 1>(); break;
-    case 12: eval<1, 1, 0, 0>(); break;
-    case 13: eval<1, 1, 0, 1>(); break;
-    case 14: eval<1, 1, 1, 0>(); break;
-    default: eval<1, 1, 1, 1>(); break;
-  }
+/* ----------------------------------------------------------------------
+   after the pass: ghost contributions to their owners, then the stress rates
+------------------------------------------------------------------------- */
 
+void PairTriboSPH::finish_rates()
+{
   if (force->newton_pair) comm->reverse_comm(this);
 
   if (stress_flag) {
@@ -406,23 +402,55 @@ void PairTriboSPH::compute(int eflag, int vflag)
 }
 
 /* ----------------------------------------------------------------------
-   the one neighbour pass: force, d rho/dt, du/dt and L, for eqs. (1)-(3)
+   the switched-off physics costs nothing: one instantiation per combination
 ------------------------------------------------------------------------- */
 
-template <int EVFLAG, int STRESS, int HEAT, int NEWTON> void PairTriboSPH::eval()
+void PairTriboSPH::eval_range(int ifrom, int ito, const Accum &acc)
+{
+  const int key = (evflag ? 8 : 0) | (stress_flag ? 4 : 0) | (heat_on ? 2 : 0) |
+      (force->newton_pair ? 1 : 0);
+  switch (key) {
+    case 0: eval<0, 0, 0, 0>(ifrom, ito, acc); break;
+    case 1: eval<0, 0, 0, 1>(ifrom, ito, acc); break;
+    case 2: eval<0, 0, 1, 0>(ifrom, ito, acc); break;
+    case 3: eval<0, 0, 1, 1>(ifrom, ito, acc); break;
+    case 4: eval<0, 1, 0, 0>(ifrom, ito, acc); break;
+    case 5: eval<0, 1, 0, 1>(ifrom, ito, acc); break;
+    case 6: eval<0, 1, 1, 0>(ifrom, ito, acc); break;
+    case 7: eval<0, 1, 1, 1>(ifrom, ito, acc); break;
+    case 8: eval<1, 0, 0, 0>(ifrom, ito, acc); break;
+    case 9: eval<1, 0, 0, 1>(ifrom, ito, acc); break;
+    case 10: eval<1, 0, 1, 0>(ifrom, ito, acc); break;
+    case 11: eval<1, 0, 1, 1>(ifrom, ito, acc); break;
+    case 12: eval<1, 1, 0, 0>(ifrom, ito, acc); break;
+    case 13: eval<1, 1, 0, 1>(ifrom, ito, acc); break;
+    case 14: eval<1, 1, 1, 0>(ifrom, ito, acc); break;
+    default: eval<1, 1, 1, 1>(ifrom, ito, acc); break;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the one neighbour pass over list entries [ifrom, ito): force, d rho/dt, du/dt and L,
+   for eqs. (1)-(3), into the accumulators given (the style's own, or a thread's)
+------------------------------------------------------------------------- */
+
+template <int EVFLAG, int STRESS, int HEAT, int NEWTON>
+void PairTriboSPH::eval(int ifrom, int ito, const Accum &acc)
 {
   double **x = atom->x;
   double **v = atom->v;
-  double **f = atom->f;
+  double **f = acc.f;
+  double *drho = acc.drho;
+  double *dedt = acc.dedt;
+  double **lgrad = acc.lgrad;
   const int nlocal = atom->nlocal;
   const double kcutsq = kcut * kcut;
 
-  const int inum = list->inum;
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
 
-  for (int ii = 0; ii < inum; ii++) {
+  for (int ii = ifrom; ii < ito; ii++) {
     const int i = ilist[ii];
     const double *pi = prep[i];
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
@@ -500,7 +528,7 @@ template <int EVFLAG, int STRESS, int HEAT, int NEWTON> void PairTriboSPH::eval(
         }
       }
 
-      if (EVFLAG) ev_tally_xyz(i, j, nlocal, NEWTON, 0.0, 0.0, fx, fy, fz, dx[0], dx[1], dx[2]);
+      if (EVFLAG) tally_virial(i, j, nlocal, NEWTON, fx, fy, fz, dx, acc);
     }
 
     f[i][0] += fxi;
@@ -510,6 +538,26 @@ template <int EVFLAG, int STRESS, int HEAT, int NEWTON> void PairTriboSPH::eval(
     dedt[i] += dei;
     if (STRESS)
       for (int k = 0; k < 9; k++) lgrad[i][k] += li[k];
+  }
+}
+
+/* ----------------------------------------------------------------------
+   virial of a pair force, as Pair::ev_tally_xyz does, into the accumulators given
+------------------------------------------------------------------------- */
+
+void PairTriboSPH::tally_virial(int i, int j, int nlocal, int newton, double fx, double fy,
+                                double fz, const double *dx, const Accum &acc)
+{
+  const double v[6] = {dx[0] * fx, dx[1] * fy, dx[2] * fz, dx[0] * fy, dx[0] * fz, dx[1] * fz};
+  if (vflag_global) {
+    const double w = newton ? 1.0 : 0.5 * ((i < nlocal) + (j < nlocal));
+    for (int k = 0; k < 6; k++) acc.virial[k] += w * v[k];
+  }
+  if (vflag_atom) {
+    if (newton || i < nlocal)
+      for (int k = 0; k < 6; k++) acc.vatom[i][k] += 0.5 * v[k];
+    if (newton || j < nlocal)
+      for (int k = 0; k < 6; k++) acc.vatom[j][k] += 0.5 * v[k];
   }
 }
 

@@ -85,10 +85,19 @@ class PairTriboSPH : public Pair {
   FixTriboSPH *fix_sph;
   FixTriboHeat *fix_heat;
 
+  // where one pass accumulates: the style's own arrays, or a thread's (OPENMP variant)
+  struct Accum {
+    double **f, *drho, *dedt, **lgrad, *virial, **vatom;
+  };
+
   void allocate();
   void grow_scratch();
   void prepare_atoms(int);
-  template <int EVFLAG, int STRESS, int HEAT, int NEWTON> void eval();
+  void start_pass();
+  void finish_rates();
+  void eval_range(int, int, const Accum &);
+  template <int EVFLAG, int STRESS, int HEAT, int NEWTON> void eval(int, int, const Accum &);
+  void tally_virial(int, int, int, int, double, double, double, const double *, const Accum &);
 };
 
 }    // namespace LAMMPS_NS

@@ -19,6 +19,9 @@
 #include "fix_tribo_sph.h"
 #include "pair_tribo_interface.h"
 #include "pair_tribo_sph.h"
+#ifdef TRIBO_SPH_OPENMP
+#include "pair_tribo_sph_omp.h"
+#endif
 
 #include <cstring>
 
@@ -29,14 +32,9 @@ using namespace LAMMPS_NS;
 #define TRIBO_SPH_BUILT_FOR LAMMPS_VERSION
 #endif
 
-static Pair *pair_tribo_sph_creator(LAMMPS *lmp)
+template <class T> static Pair *pair_creator(LAMMPS *lmp)
 {
-  return new PairTriboSPH(lmp);
-}
-
-static Pair *pair_tribo_interface_creator(LAMMPS *lmp)
-{
-  return new PairTriboInterface(lmp);
+  return new T(lmp);
 }
 
 template <class T> static Fix *fix_creator(LAMMPS *lmp, int argc, char **argv)
@@ -74,8 +72,16 @@ extern "C" void lammpsplugin_init(void *lmpptr, void *handle, void *regfunc)
   plugin.style = "pair";
   plugin.name = "tribo/sph";
   plugin.info = "solid SPH with stress and heat conduction (Le Van Sang et al.)";
-  plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_tribo_sph_creator;
+  plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_creator<PairTriboSPH>;
   (*register_plugin)(&plugin, lmp);
+
+#ifdef TRIBO_SPH_OPENMP
+  plugin.style = "pair";
+  plugin.name = "tribo/sph/omp";
+  plugin.info = "OPENMP variant of pair tribo/sph";
+  plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_creator<PairTriboSPHOMP>;
+  (*register_plugin)(&plugin, lmp);
+#endif
 
   plugin.style = "fix";
   plugin.name = "tribo/sph";
@@ -92,7 +98,7 @@ extern "C" void lammpsplugin_init(void *lmpptr, void *handle, void *regfunc)
   plugin.style = "pair";
   plugin.name = "tribo/interface";
   plugin.info = "anisotropic interface springs with friction heat";
-  plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_tribo_interface_creator;
+  plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_creator<PairTriboInterface>;
   (*register_plugin)(&plugin, lmp);
 
   plugin.style = "fix";
