@@ -64,64 +64,36 @@ extern "C" void lammpsplugin_init(void *lmpptr, void *handle, void *regfunc)
     return;
   }
 
-  lammpsplugin_t plugin;
-  plugin.version = TRIBO_SPH_BUILT_FOR;
-  plugin.author = "TRIBO-SPH developers";
-  plugin.handle = handle;
+  // one registration per style: kind, name, info and factory
+  auto add = [&](const char *style, const char *name, const char *info, void *creator) {
+    lammpsplugin_t plugin;
+    plugin.version = TRIBO_SPH_BUILT_FOR;
+    plugin.author = "TRIBO-SPH developers";
+    plugin.handle = handle;
+    plugin.style = style;
+    plugin.name = name;
+    plugin.info = info;
+    plugin.creator.v1 = (lammpsplugin_factory1 *) creator;    // a union with v2
+    (*register_plugin)(&plugin, lmp);
+  };
 
-  plugin.style = "pair";
-  plugin.name = "tribo/sph";
-  plugin.info = "solid SPH with stress and heat conduction (Le Van Sang et al.)";
-  plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_creator<PairTriboSPH>;
-  (*register_plugin)(&plugin, lmp);
-
+  add("pair", "tribo/sph", "solid SPH with stress and heat conduction (Le Van Sang et al.)",
+      (void *) &pair_creator<PairTriboSPH>);
 #ifdef TRIBO_SPH_OPENMP
-  plugin.style = "pair";
-  plugin.name = "tribo/sph/omp";
-  plugin.info = "OPENMP variant of pair tribo/sph";
-  plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_creator<PairTriboSPHOMP>;
-  (*register_plugin)(&plugin, lmp);
+  add("pair", "tribo/sph/omp", "OPENMP variant of pair tribo/sph",
+      (void *) &pair_creator<PairTriboSPHOMP>);
 #endif
-
-  plugin.style = "fix";
-  plugin.name = "tribo/sph";
-  plugin.info = "second-order integrator of x, v, density, energy and stress of SPH solids";
-  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_creator<FixTriboSPH>;
-  (*register_plugin)(&plugin, lmp);
-
-  plugin.style = "fix";
-  plugin.name = "tribo/heat";
-  plugin.info = "temperature of SPH solids with tabulated kappa(T) and Cp(T)";
-  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_creator<FixTriboHeat>;
-  (*register_plugin)(&plugin, lmp);
-
-  plugin.style = "pair";
-  plugin.name = "tribo/interface";
-  plugin.info = "anisotropic interface springs with friction heat";
-  plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_creator<PairTriboInterface>;
-  (*register_plugin)(&plugin, lmp);
-
-  plugin.style = "fix";
-  plugin.name = "tribo/pt";
-  plugin.info = "Prandtl-Tomlinson springs to anchors moving at constant velocity";
-  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_creator<FixTriboPT>;
-  (*register_plugin)(&plugin, lmp);
-
-  plugin.style = "fix";
-  plugin.name = "tribo/damp";
-  plugin.info = "dissipation -m gamma (v - V_dis)";
-  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_creator<FixTriboDamp>;
-  (*register_plugin)(&plugin, lmp);
-
-  plugin.style = "compute";
-  plugin.name = "tribo/friction";
-  plugin.info = "friction coefficient from spring and interface forces";
-  plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_creator<ComputeTriboFriction>;
-  (*register_plugin)(&plugin, lmp);
-
-  plugin.style = "compute";
-  plugin.name = "tribo/temp";
-  plugin.info = "mean temperature of a list of groups";
-  plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_creator<ComputeTriboTemp>;
-  (*register_plugin)(&plugin, lmp);
+  add("pair", "tribo/interface", "anisotropic interface springs with friction heat",
+      (void *) &pair_creator<PairTriboInterface>);
+  add("fix", "tribo/sph", "second-order integrator of x, v, density, energy and stress of SPH solids",
+      (void *) &fix_creator<FixTriboSPH>);
+  add("fix", "tribo/heat", "temperature of SPH solids with tabulated kappa(T) and Cp(T)",
+      (void *) &fix_creator<FixTriboHeat>);
+  add("fix", "tribo/pt", "Prandtl-Tomlinson springs to anchors moving at constant velocity",
+      (void *) &fix_creator<FixTriboPT>);
+  add("fix", "tribo/damp", "dissipation -m gamma (v - V_dis)", (void *) &fix_creator<FixTriboDamp>);
+  add("compute", "tribo/friction", "friction coefficient from spring and interface forces",
+      (void *) &compute_creator<ComputeTriboFriction>);
+  add("compute", "tribo/temp", "mean temperature of a list of groups",
+      (void *) &compute_creator<ComputeTriboTemp>);
 }
