@@ -133,7 +133,7 @@ TEST_F(SolidTest, TimeStepConvergenceIsSecondOrder)
 }
 
 // first kinetic-energy minimum of a standing wave comes at a quarter period L/(4c)
-static double quarter_period(LammpsTest *t, const std::function<double()> &ke, double dt, int nmax,
+static double quarter_period(const std::function<double()> &ke, double dt, int nmax,
                              const std::function<void(const std::string &)> &run)
 {
   std::vector<double> k;
@@ -148,7 +148,6 @@ static double quarter_period(LammpsTest *t, const std::function<double()> &ke, d
       return (m + shift) * dt;
     }
   }
-  (void) t;
   return -1.0;
 }
 
@@ -162,7 +161,7 @@ TEST_P(WaveTest, SpeedMatchesTheory)
   cmds({"variable vv atom 0.1*sin(2*PI*x/lx)",
         shear ? "velocity all set 0 v_vv 0" : "velocity all set v_vv 0 0",
         fmt::format("timestep {}", dt), "run 0 post no"});
-  const double tq = quarter_period(this, [&] { return kinetic(); }, dt, 2000,
+  const double tq = quarter_period([&] { return kinetic(); }, dt, 2000,
                                    [&](const std::string &c) { cmd(c); });
   ASSERT_GT(tq, 0.0);
   const double len = 40 * A;

@@ -324,8 +324,6 @@ TEST_F(SlideTest, ReproducibleAcrossRanksNewtonAndRestart)
 {
   // reference: this rank alone
   const int nsteps = 400;
-  auto *world = lmp;
-  (void) world;
   close();
   {
     std::vector<std::string> args = {"tribotest", "-log", "none", "-nocite", "-screen", "none"};

@@ -296,6 +296,7 @@ template <int EVFLAG, int NEWTON, int RULE, int COND> double PairTriboInterface:
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
+    const double hi = COND ? sph->smoothing_length_of(i) : 0.0;
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     for (int jj = 0; jj < jnum; jj++) {
@@ -344,7 +345,7 @@ template <int EVFLAG, int NEWTON, int RULE, int COND> double PairTriboInterface:
       }
 
       if (COND) {
-        const double hij = 0.5 * (sph->smoothing_length_of(i) + sph->smoothing_length_of(j));
+        const double hij = 0.5 * (hi + sph->smoothing_length_of(j));
         if (rsq < kcut * kcut * hij * hij) {
           const double mi = atom->rmass ? atom->rmass[i] : atom->mass[itype];
           const double mj = atom->rmass ? atom->rmass[j] : atom->mass[jtype];
