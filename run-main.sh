@@ -1,9 +1,31 @@
 #!/usr/bin/env bash
-# Command 1: all the set-up, then the main job.
+# Command 1: all the set-up, then the main job: the paper's Case 2 at 50 m/s over the full
+# 55.575 um slide (examples/friction-iron), with LAMMPS's thermo output and a progress line,
+# then the run's summary (mu, stick-slip spacing, layer temperature rises) and its figures.
+#
+#   ./run-main.sh                 the full slide at dt = 5e-5 us (as the study in doc/results.md)
+#   ./run-main.sh --quick         the first 2 a_CG of the slide (about a minute)
+#   ./run-main.sh --dt 3e-5       another time step (us)
+# A killed run resumes from its last restart file when started again with the same options;
+# a finished one is not redone (remove its directory to rerun).
+# Output: examples/friction-iron/runs-main[-quick]/case2_V50/ (TRIBO_SPH_MAIN_DIR moves it).
 set -euo pipefail
 top=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+quick=() dt=5e-5
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --quick) quick=(--quick) ;;
+    --dt) [ $# -ge 2 ] || { echo "run-main: --dt needs a time step (us)" >&2; exit 2; }
+          dt=$2; shift ;;
+    -h|--help) sed -n '2,/^set -e/p' "${BASH_SOURCE[0]}" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
+    *) echo "run-main: unknown argument '$1' (see --help)" >&2; exit 2 ;;
+  esac
+  shift
+done
 "$top/tools/setup.sh"
 source "$top/build/env.sh"
-cd "$top/examples/elastic-wave"
-echo "run-main: elastic wave in an iron bar (examples/elastic-wave), log in log.main"
-"$LMP" -in in.elastic-wave -log log.main
+here=$top/examples/friction-iron
+main=${TRIBO_SPH_MAIN_DIR:-$here/runs-main${quick:+-quick}}
+echo "run-main: Case 2, V = 50 m/s, dt = $dt us${quick:+, quick}; output in $main/case2_V50"
+STUDY_DIR=$main "$here/run-study" --only case2_V50 --dt "$dt" --verbose "${quick[@]}"
+/usr/bin/python3 "$here/analyze.py" --single "$main/case2_V50" --outdir "$main/case2_V50/analysis"

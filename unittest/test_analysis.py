@@ -197,6 +197,68 @@ class TestRunDirectory(unittest.TestCase):
         self.assertEqual(r["hottest_layer"], "L4")
         for name in ("fig2_mu.png", "fig4_layers.png", "fig5_regions.png", "results.json"):
             self.assertTrue(os.path.isfile(os.path.join(out, name)), name)
+        # F_fri = 100 mu nN over 10 um: the work is -int F_fri dx = -100 * int mu dx
+        self.assertAlmostEqual(r["frictional_work_fJ"], -100 * np.trapz(mu[1:], x[1:]),
+                               delta=1e-6 * abs(r["frictional_work_fJ"]))
+        self.assertAlmostEqual(r["frictional_work_L4_rise_K"], r["frictional_work_fJ"] / (
+            400 * 5.01e-15 * 450 * 1e15), places=9)
+
+
+def write_run(run, V, mu_mean, length=2.565, rule="work", hold=0, heat=None):
+    """A synthetic run directory as run-study writes it, with mu = mu_mean + stick-slip."""
+    os.makedirs(run)
+    with open(os.path.join(run, "run.vars"), "w") as f:
+        f.write("case=2\nV=%s\nhold=%s\nquick=0\nrule=%s\nlength=%s\ndt=5e-5\n" % (
+            V, hold, rule, length))
+    x = np.linspace(0, length or an.SLIDE, 400)       # length 0: the full slide
+    mu = stick_slip(x, mean=-mu_mean, amp=0.2)
+    with open(os.path.join(run, "mu.dat"), "w") as f:
+        f.write("# TimeStep v_dist c_mu[1] ...\n")
+        for i, (xi, m) in enumerate(zip(x, mu)):
+            f.write("%d %.10g %.10g %.10g 1000 0 %.10g 0 1000\n" % (i, xi, m, 1000 * m, 1000 * m))
+    if heat is not None:
+        with open(os.path.join(run, "log.lammps"), "w") as f:
+            f.write("   Step Time v_dist c_mu[1] f_heat[3] CPU\n")
+            for i in range(3):
+                f.write("%d 0 0 0 %g 0\n" % (10 * i, heat * i / 2))
+            f.write("Loop time of 1 on 1 procs for 20 steps with 21800 atoms\n")
+    open(os.path.join(run, "final.restart"), "w").close()
+
+
+class TestStudy(unittest.TestCase):
+    """analyze_study on a synthetic study: the sweep fits recover the mu(V) they were made of,
+    the slip-rule run stays out of the sweep, the friction heat comes from the log."""
+
+    def setUp(self):
+        self.dir = tempfile.mkdtemp()
+
+    def tearDown(self):
+        shutil.rmtree(self.dir)
+
+    def test_study(self):
+        true = dict(a=0.15, b=0.08, c=0.04, d=0.09)
+        for V in range(10, 101, 10):
+            write_run(os.path.join(self.dir, "case2_V%d" % V), V, an.tanh_form(V, **true),
+                      length=0 if V == 50 else 2.565)
+        write_run(os.path.join(self.dir, "case2_V50_slip"), 50, 0.9, rule="slip", length=0,
+                  heat=123.5)
+        for T in (200, 300, 400):
+            write_run(os.path.join(self.dir, "hold%d_V10" % T), 10, 0.2, hold=T)
+        out = os.path.join(self.dir, "an")
+        res = an.analyze_study(self.dir, out, start_fraction=0.0, log=lambda *a: None)
+        vs = res["velocity_sweep"]
+        self.assertEqual(vs["V"], list(range(10, 101, 10)))
+        self.assertNotIn("case2_V50_slip", vs["runs"])
+        np.testing.assert_allclose(vs["abs_mu"], [an.tanh_form(V, **true) for V in vs["V"]],
+                                   atol=2e-3)
+        slip = res["runs"]["case2_V50_slip"]
+        self.assertEqual((slip["rule"], slip["friction_heat_fJ"]), ("slip", 123.5))
+        self.assertAlmostEqual(res["runs"]["case2_V10"]["fraction_of_slide"], 1.0, places=6)
+        hs = res["temperature_sweep"][10]
+        self.assertEqual(hs["T"], [200, 300, 400])
+        self.assertLess(hs["relative_spread"], 1e-6)
+        self.assertEqual(an.run_sort_key("case2_V50") < an.run_sort_key("case2_V50_slip") <
+                         an.run_sort_key("case2_V60"), True)
 
 
 def main():

@@ -3,8 +3,10 @@
 hold now.  usage: test_scene_quick.py <lmp> <plugin dir> <potentials dir>
 
 Checks: 21,800 particles and the group sizes of the paper's layers and regions, L1 immobile,
-mu finite, stick-slip with peak spacing within 5 % of a_CG.  (The paper's mu ~ 0.3 and the
-heating of L4 are not reproduced yet: see examples/friction-iron/first-run-case2-V50.)"""
+mu finite, the friction coefficient -<F_fri>/<F_nor> positive, stick-slip with peak spacing
+within 5 % of a_CG, L4 the hottest layer.  The run uses the slip friction-heat rule: under the
+default work rule the friction heat of this scene is tiny and of either sign (doc/results.md),
+so no layer is reliably the hottest there."""
 import os
 import re
 import subprocess
@@ -38,7 +40,8 @@ with tempfile.TemporaryDirectory() as out:
         mpirun.insert(1, "--allow-run-as-root")
     script = os.path.join(HERE, "..", "examples", "friction-iron", "in.friction-iron")
     # L1 positions at the end, to check that L1 stays where it was created
-    cmd = mpirun + [lmp, "-in", script, "-var", "quick", "1", "-var", "out", out,
+    cmd = mpirun + [lmp, "-in", script, "-var", "quick", "1", "-var", "rule", "slip",
+                    "-var", "out", out,
                     "-log", os.path.join(out, "log.lammps"), "-screen", "none"]
     run = subprocess.run(cmd, env=env, cwd=out, stdin=subprocess.DEVNULL,
                          capture_output=True, text=True, timeout=600)
@@ -75,6 +78,15 @@ with tempfile.TemporaryDirectory() as out:
     spacing, spacings = analyze.peak_spacing(mu[:, 1], mu[:, 2])
     check("stick-slip peak spacing within 5 % of a_CG",
           bool(np.isfinite(spacing)) and abs(spacing / 0.855 - 1.0) < 0.05, f"spacing {spacing}")
+    # the paper's sign: friction resists the +x sliding, so F_fri on L4 is negative on average
+    steady = analyze.steady_mask(mu[:, 1], 0.2)
+    cof = -mu[steady, 3].mean() / mu[steady, 4].mean()
+    check("friction coefficient -<F_fri>/<F_nor> positive and finite",
+          bool(np.isfinite(cof)) and cof > 0, f"{cof:.4f}")
+    temps = analyze.read_ave_time(os.path.join(out, "temps.dat"))
+    rises = analyze.layer_rises(temps[:, 1], temps[:, 2:7])
+    check("L4 is the hottest layer and warms", rises[3] > 0 and
+          int(np.argmax(rises)) == 3, "rises L1-L5 " + " ".join(f"{r:.3g}" for r in rises))
 
 print(f"{passed} passed, {failed} failed")
 sys.exit(1 if failed else 0)

@@ -45,6 +45,14 @@ PAPER = {
     "rise_L2": {2: 2.7, 3: 5.7},
     "case3_minus_case2_plateau": 3.0,
 }
+# the paper's own load: 0.1 MPa on (20 a_CG)^2 = 29.2 uN; mu = 0.3 over 55.575 um of slide
+# does 0.3 * 29240 nN * 55.575 um of frictional work (fJ) ...
+PAPER_WORK_FJ = 0.3 * 100.0 * (20 * A_CG) ** 2 * SLIDE
+# ... while heating L4 alone by 12.7 K takes 400 particles * 5.01 pg * 450 J/(kg K) * 12.7 K
+# (the particle heat capacity in fJ/K also gives "frictional work alone would heat L4 by")
+L4_PARTICLES = 400
+PARTICLE_HEAT_CAPACITY = 5.01e-15 * 450.0 * 1e15
+PAPER_L4_HEAT_FJ = L4_PARTICLES * PARTICLE_HEAT_CAPACITY * 12.7
 SIGN_NOTE = ("mu = F_fri/F_nor with F_fri = sum of x forces on L4; friction resists the +x "
              "sliding, so mu is negative; the paper's friction coefficient is |mu| (figures "
              "show -mu when the mean is negative)")
@@ -300,7 +308,8 @@ def fit_tanh(V, mu):
 # ----------------------------------------------------------------------------------------
 # runs
 
-RUN_NAME = re.compile(r"^(?:case(?P<case>[123])|hold(?P<hold>\d+(?:\.\d+)?))_V(?P<V>\d+(?:\.\d+)?)$")
+RUN_NAME = re.compile(r"^(?:case(?P<case>[123])|hold(?P<hold>\d+(?:\.\d+)?))_V(?P<V>\d+(?:\.\d+)?)"
+                      r"(?:_(?P<rule>slip))?$")
 
 
 def run_sort_key(name):
@@ -309,7 +318,8 @@ def run_sort_key(name):
     if not m:
         return (2, 0, 0, name)
     if m.group("case"):
-        return (0, int(m.group("case")), float(m.group("V")), name)
+        return (0, int(m.group("case")), float(m.group("V")) + (0.5 if m.group("rule") else 0),
+                name)
     return (1, float(m.group("V")), float(m.group("hold")), name)
 
 
@@ -322,9 +332,10 @@ def _num(s):
 
 
 def run_params(run_dir):
-    """case, V, hold, quick of a run: from run.vars (written by run-study), else the
-    directory's name (case2_V50, hold250_V10), else its LAMMPS log."""
-    p = {"case": None, "V": None, "hold": 0, "quick": 0, "dt": None}
+    """case, V, hold, quick, rule, length, dt of a run: from run.vars (written by run-study),
+    else the directory's name (case2_V50, hold250_V10, case2_V50_slip), else its LAMMPS log."""
+    p = {"case": None, "V": None, "hold": 0, "quick": 0, "dt": None, "rule": None,
+         "length": 0}
     vars_file = os.path.join(run_dir, "run.vars")
     if os.path.isfile(vars_file):
         with open(vars_file) as f:
@@ -332,7 +343,7 @@ def run_params(run_dir):
                 if "=" in line:
                     k, v = line.strip().split("=", 1)
                     if k in p:
-                        p[k] = _num(v)
+                        p[k] = v if k == "rule" else _num(v)
     m = RUN_NAME.match(os.path.basename(os.path.normpath(run_dir)))
     if m:
         if p["V"] is None:
@@ -341,6 +352,8 @@ def run_params(run_dir):
             p["hold"] = _num(m.group("hold"))
         if p["case"] is None:
             p["case"] = int(m.group("case")) if m.group("case") else 2
+        if p["rule"] is None:
+            p["rule"] = m.group("rule") or "work"
     if p["V"] is None or p["case"] is None:
         logs = sorted(f for f in os.listdir(run_dir) if f.startswith("log"))
         for name in logs:
@@ -365,7 +378,32 @@ def run_params(run_dir):
                 # the echo of the command the quick branch executes (not the if line itself)
                 if re.search(r"^\s*variable\s+slide\s+equal\s+2\*[0-9.]+\s*$", text, re.M):
                     p["quick"] = 1
+    if p["rule"] is None:
+        p["rule"] = "work"
     return p
+
+
+def friction_heat_from_log(run_dir):
+    """The last friction-heat total (fix tribo/heat vector 3, thermo column f_heat[3], fJ) in
+    the run's LAMMPS logs (the newest segment wins), or None."""
+    value = None
+    logs = sorted((f for f in os.listdir(run_dir) if re.match(r"^log\.(lammps|resume\d+)$", f)),
+                  key=lambda f: (f != "log.lammps", f))
+    for name in logs:
+        col = None
+        with open(os.path.join(run_dir, name), errors="replace") as f:
+            for line in f:
+                w = line.split()
+                if "f_heat[3]" in w and w[0] == "Step":
+                    col = w.index("f_heat[3]")
+                elif col is not None and len(w) > col and w[0].isdigit():
+                    try:
+                        value = float(w[col])
+                    except ValueError:
+                        col = None
+                elif w[:1] == ["Loop"]:
+                    col = None
+    return value
 
 
 def load_run(run_dir):
@@ -373,6 +411,7 @@ def load_run(run_dir):
     run = {"dir": run_dir, "name": os.path.basename(os.path.normpath(run_dir))}
     run.update(run_params(run_dir))
     run["complete"] = os.path.isfile(os.path.join(run_dir, "final.restart"))
+    run["friction_heat_fJ"] = friction_heat_from_log(run_dir)
     for key, fname in (("mu", "mu.dat"), ("temps", "temps.dat")):
         path = os.path.join(run_dir, fname)
         data = read_ave_time(path) if os.path.isfile(path) else None
@@ -394,7 +433,10 @@ def _fit_dict(names, popt):
 def analyze_run(run, start_fraction=0.2):
     """Numbers of one run (JSON-ready dict)."""
     out = {"name": run["name"], "case": run["case"], "V": run["V"], "hold": run["hold"],
-           "quick": run["quick"], "complete": run["complete"]}
+           "quick": run["quick"], "rule": run.get("rule", "work"),
+           "length_um": run.get("length") or None, "dt_us": run.get("dt"),
+           "complete": run["complete"], "friction_heat_fJ": run.get("friction_heat_fJ")}
+    full = 2 * A_CG if run["quick"] else (run.get("length") or SLIDE)
     mu = run["mu"]
     if mu is not None and mu.shape[1] >= 5 and len(mu) > 1:
         d = mu[:, 1]
@@ -408,7 +450,7 @@ def analyze_run(run, start_fraction=0.2):
         ff = mu[sel, 3][steady_mask(d, start_fraction)]
         out.update({
             "distance_um": float(d.max()),
-            "fraction_of_slide": float(d.max() / (2 * A_CG if run["quick"] else SLIDE)),
+            "fraction_of_slide": float(d.max() / full),
             "mu_mean": mean, "mu_std": std,
             "abs_mu_mean": abs(mean), "abs_mu_of_mean_forces":
                 float(abs(ff.mean() / fn.mean())) if fn.size and fn.mean() != 0 else None,
@@ -419,6 +461,11 @@ def analyze_run(run, start_fraction=0.2):
             "stick_slip_npeaks": len(sp) + 1 if sp else 0,
             "stick_slip_spacings_um": sp,
         })
+        # frictional work -int F_fri dx (nN um = fJ) over the whole run, and the rise of L4
+        # it would cause if all of it stayed in L4
+        work = float(-np.trapz(mu[sel, 3], d)) if len(d) > 1 else 0.0
+        out["frictional_work_fJ"] = work
+        out["frictional_work_L4_rise_K"] = work / (L4_PARTICLES * PARTICLE_HEAT_CAPACITY)
     T = run["temps"]
     if T is not None and T.shape[1] >= 2 + len(TEMP_COLUMNS) and len(T) > 1:
         t, _ = run_time(run, T)
@@ -657,6 +704,28 @@ def analyze_study(study_dir, outdir, start_fraction=0.2, complete_only=False, lo
                                  "partial": not r["complete"]})
             cmp_.append({"quantity": "hottest layer, Case %d" % c, "paper": "L4",
                          "ours": r["hottest_layer"], "partial": not r["complete"]})
+    # the slip rule (same mechanics, other friction heat) and the energy check: frictional
+    # work -int F_fri dx against the friction heat the interface deposited
+    for c in (2, 3):
+        n = "case%d_V50_slip" % c
+        if n in runs and runs[n]["temps"] is not None and "T_rise" in results[n]:
+            p4 = os.path.join(outdir, "fig4_layers_case%d_slip.png" % c)
+            fig_layers(runs[n], results[n], p4, "Case %d, V = 50 m/s, slip heat rule: layer "
+                       "temperatures" % c)
+            summary["figures"].append(p4)
+            for layer, key in (("L4", "rise_L4"), ("L2", "rise_L2")):
+                cmp_.append({"quantity": "temperature rise of %s (K), Case %d, slip rule" % (
+                    layer, c), "paper": PAPER[key][c], "ours": results[n]["T_rise"][layer],
+                    "partial": not results[n]["complete"]})
+    for n in ("case2_V50", "case3_V50", "case2_V50_slip", "case3_V50_slip"):
+        r = results.get(n)
+        if r and r.get("frictional_work_fJ") is not None:
+            cmp_.append({"quantity": "%s: frictional work -int F_fri dx (fJ)" % n,
+                         "paper": PAPER_WORK_FJ, "ours": r["frictional_work_fJ"],
+                         "partial": not r["complete"]})
+            cmp_.append({"quantity": "%s: friction heat deposited (fJ)" % n,
+                         "paper": PAPER_L4_HEAT_FJ, "ours": r.get("friction_heat_fJ"),
+                         "partial": not r["complete"]})
     if all(n in results and "T_plateau" in results[n] for n in ("case2_V50", "case3_V50")):
         d = {L: results["case3_V50"]["T_plateau"][L] - results["case2_V50"]["T_plateau"][L]
              for L in LAYERS}
@@ -669,7 +738,7 @@ def analyze_study(study_dir, outdir, start_fraction=0.2, complete_only=False, lo
     # velocity sweep, Case 2
     vs = sorted((results[n]["V"], n) for n in results
                 if has_mu(n) and results[n]["case"] == 2 and not results[n]["hold"]
-                and results[n]["V"] is not None)
+                and results[n]["V"] is not None and results[n]["rule"] == "work")
     if vs:
         V = [v for v, _ in vs]
         sweep = {"runs": [n for _, n in vs], "V": V,
@@ -703,7 +772,7 @@ def analyze_study(study_dir, outdir, start_fraction=0.2, complete_only=False, lo
     hold = {}
     for n in results:
         r = results[n]
-        if r["hold"] and has_mu(n) and r["V"] is not None:
+        if r["hold"] and has_mu(n) and r["V"] is not None and r["rule"] == "work":
             hold.setdefault(r["V"], []).append((r["hold"], r["abs_mu_mean"], r["mu_std"],
                                                 r["mu_mean"], r["complete"]))
     if hold:
