@@ -3,7 +3,12 @@
 # tribo/sph with stress and conduction on, and each off, against MACHDYN smd/ulsph and the SPH
 # package's sph/taitwater + sph/heatconduction, in alternating rounds of one run each; the
 # median of the rounds and the ratios go to doc/performance.md.
+# Then scaling: blocks of about 1e4, 1e5 and 1e6 particles (time per particle-step and memory
+# per particle, tribo/sph against smd/ulsph), and the reference block on 1 and 2 MPI ranks and
+# on 1 rank x 2 OpenMP threads.  bench/performance-notes.md (hand-written) is appended.
 #   bench/run-bench.sh [rounds (3)] [steps per run (50)]
+#   BENCH_SCALING=0 bench/run-bench.sh ...     side by side only
+#   BENCH_SIZES="26 82" bench/run-bench.sh ...  other block sizes (nx = ny sites; nz = 15)
 set -euo pipefail
 top=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 source "$top/build/env.sh"
@@ -58,4 +63,64 @@ tait=$(median "${speeds[sph-taitwater-heat]}")
   echo "energy diffusion (it models less: no stress, no temperature).  Kernel supports chosen for about"
   echo "the same neighbour count (3h = 3.6 a for tribo/sph; 3.6 a for the others)."
 } > "$top/doc/performance.md"
+
+# one run: prints "katom-step/s bytes-per-particle" (memory: LAMMPS's per-rank average times
+# the ranks, over the particles)
+measure() {
+  local np=$1 natoms=$2 out; shift 2
+  local launch=()
+  if [ "$np" -gt 1 ]; then
+    launch=(mpirun -np "$np")
+    [ "$(id -u)" = 0 ] && launch+=(--allow-run-as-root)
+  fi
+  out=$("${launch[@]}" "$LMP" "$@" -log none -echo none 2>&1)
+  local s m
+  s=$(grep -oE '[0-9.]+ katom-step/s' <<<"$out" | cut -d' ' -f1)
+  m=$(grep -m1 'Per MPI rank memory' <<<"$out" | awk -F= '{split($2, v, "|"); print v[2]}')
+  [ -n "$s" ] || { echo "run-bench: failed: $*" >&2; tail -5 <<<"$out" >&2; exit 1; }
+  awk -v s="$s" -v m="$m" -v np="$np" -v n="$natoms" 'BEGIN {printf "%s %.0f\n", s, m * np * 1048576 / n}'
+}
+if [ "${BENCH_SCALING:-1}" = 1 ]; then
+  {
+    echo
+    echo "## Size scaling (one rank)"
+    echo
+    echo "Blocks of nx x nx x 15 sites; steps chosen for about 1e7 particle-steps per run (at least 10)."
+    echo "Memory: LAMMPS's own accounting (atoms, neighbour lists, per-atom arrays) after setup."
+    echo
+    echo "| particles | steps | tribo/sph katom-step/s | ns / particle-step | bytes / particle | smd/ulsph katom-step/s | smd/ulsph bytes / particle | speed ratio |"
+    echo "| --- | --- | --- | --- | --- | --- | --- | --- |"
+  } >> "$top/doc/performance.md"
+  for nx in ${BENCH_SIZES:-26 82 258}; do
+    n=$((nx * nx * 15))
+    st=$(( 10000000 / n )); [ $st -ge 10 ] || st=10
+    read -r ts tm < <(measure 1 $n -in in.tribo -var nx $nx -var ny $nx -var nsteps $st)
+    read -r us um < <(measure 1 $n -in in.ulsph -var nx $nx -var ny $nx -var nsteps $st)
+    printf 'size %8d  tribo %8s katom-step/s %6s B/atom   ulsph %8s katom-step/s %6s B/atom\n' \
+      $n "$ts" "$tm" "$us" "$um"
+    printf '| %d | %d | %s | %.2f | %s | %s | %s | %.2f |\n' $n $st "$ts" \
+      "$(awk -v s="$ts" 'BEGIN {print 1e6 / s}')" "$tm" "$us" "$um" \
+      "$(awk -v a="$ts" -v b="$us" 'BEGIN {print a / b}')" >> "$top/doc/performance.md"
+  done
+  n=25215
+  read -r s1 _ < <(measure 1 $n -in in.tribo -var nsteps "$nsteps")
+  read -r s2 _ < <(measure 2 $n -in in.tribo -var nsteps "$nsteps")
+  read -r so _ < <(measure 1 $n -in in.tribo -var nsteps "$nsteps" -sf omp -pk omp 2)
+  printf 'reference block: 1 rank %s, 2 ranks %s, 1 rank x 2 threads %s katom-step/s\n' "$s1" "$s2" "$so"
+  {
+    echo
+    echo "## Ranks and threads (reference block, tribo/sph with stress and conduction)"
+    echo
+    echo "| layout | katom-step/s | speed-up over 1 rank | parallel efficiency |"
+    echo "| --- | --- | --- | --- |"
+    printf '| 1 rank | %s | 1.00 | 1.00 |\n' "$s1"
+    printf '| 2 MPI ranks x 1 thread | %s | %.2f | %.2f |\n' "$s2" \
+      "$(awk -v a="$s2" -v b="$s1" 'BEGIN {print a / b}')" "$(awk -v a="$s2" -v b="$s1" 'BEGIN {print a / b / 2}')"
+    printf '| 1 MPI rank x 2 OpenMP threads (-sf omp -pk omp 2) | %s | %.2f | %.2f |\n' "$so" \
+      "$(awk -v a="$so" -v b="$s1" 'BEGIN {print a / b}')" "$(awk -v a="$so" -v b="$s1" 'BEGIN {print a / b / 2}')"
+  } >> "$top/doc/performance.md"
+fi
+if [ -f "$top/bench/performance-notes.md" ]; then
+  { echo; cat "$top/bench/performance-notes.md"; } >> "$top/doc/performance.md"
+fi
 echo "run-bench: wrote doc/performance.md"

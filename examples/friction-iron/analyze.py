@@ -452,7 +452,10 @@ def analyze_run(run, start_fraction=0.2):
             "distance_um": float(d.max()),
             "fraction_of_slide": float(d.max() / full),
             "mu_mean": mean, "mu_std": std,
-            "abs_mu_mean": abs(mean), "abs_mu_of_mean_forces":
+            "abs_mu_mean": abs(mean),
+            # another reading of the paper's "oscillation around 0.3": the mean of |mu(t)|
+            "mean_abs_mu_t": float(np.mean(np.abs(m[steady_mask(d, start_fraction)]))),
+            "abs_mu_of_mean_forces":
                 float(abs(ff.mean() / fn.mean())) if fn.size and fn.mean() != 0 else None,
             "F_fri_mean": float(ff.mean()) if ff.size else None,
             "F_nor_mean": float(fn.mean()) if fn.size else None,
@@ -684,6 +687,9 @@ def analyze_study(study_dir, outdir, start_fraction=0.2, complete_only=False, lo
             r = results[run["name"]]
             cmp_.append({"quantity": "|mu| at 50 m/s, Case %d" % c, "paper": PAPER["abs_mu_50"],
                          "ours": r["abs_mu_mean"], "partial": not r["complete"]})
+            cmp_.append({"quantity": "mean of |mu(t)| at 50 m/s, Case %d" % c,
+                         "paper": PAPER["abs_mu_50"], "ours": r["mean_abs_mu_t"],
+                         "partial": not r["complete"]})
             cmp_.append({"quantity": "stick-slip spacing / a_CG, Case %d" % c, "paper": 1.0,
                          "ours": r.get("stick_slip_spacing_over_aCG"),
                          "partial": not r["complete"]})
@@ -816,6 +822,11 @@ def print_run_summary(res, log=print):
         log("  steady part (after %s of the slide): mu = %+.4f +- %.4f   |mu| = %.4f" % (
             res.get("start_fraction_str", "20 %"), res["mu_mean"], res["mu_std"],
             res["abs_mu_mean"]))
+        log("  mean of |mu(t)| = %.4f" % res["mean_abs_mu_t"])
+        log("  frictional work -int F_fri dx = %.4g fJ (would heat L4 alone by %.3g K); "
+            "friction heat deposited %s fJ" % (res["frictional_work_fJ"],
+                                               res["frictional_work_L4_rise_K"],
+                                               _fmt(res.get("friction_heat_fJ"))))
         log("  |mean F_fri / mean F_nor| = %s   (mean F_fri %s nN, F_nor %s nN)" % (
             _fmt(res["abs_mu_of_mean_forces"]), _fmt(res["F_fri_mean"]),
             _fmt(res["F_nor_mean"])))
