@@ -259,6 +259,18 @@ class TestStudy(unittest.TestCase):
         self.assertLess(hs["relative_spread"], 1e-6)
         self.assertEqual(an.run_sort_key("case2_V50") < an.run_sort_key("case2_V50_slip") <
                          an.run_sort_key("case2_V60"), True)
+        # the markdown tables: one row per run, and update_doc replaces only the marked block
+        md = res["markdown"]
+        for n in res["runs"]:
+            self.assertIn("| %s |" % n, md)
+        doc = os.path.join(self.dir, "doc.md")
+        with open(doc, "w") as f:
+            f.write("before\n%s\nold table\n%s\nafter\n" % (an.DOC_BEGIN, an.DOC_END))
+        an.update_doc(doc, md)
+        text = open(doc).read()
+        self.assertNotIn("old table", text)
+        self.assertTrue(text.startswith("before\n") and text.endswith("after\n"))
+        self.assertIn(md, text)
 
 
 def main():

@@ -802,6 +802,9 @@ def analyze_study(study_dir, outdir, start_fraction=0.2, complete_only=False, lo
     with open(path, "w") as f:
         json.dump(_clean(summary), f, indent=1)
     summary["results_json"] = path
+    summary["markdown"] = markdown_tables(summary, read_walltimes(study_dir))
+    with open(os.path.join(outdir, "results.md"), "w") as f:
+        f.write(summary["markdown"])
     print_study_summary(summary, log)
     return summary
 
@@ -880,6 +883,74 @@ def print_study_summary(summary, log=print):
     log("results: " + summary.get("results_json", "-"))
 
 
+def read_walltimes(study_dir):
+    """{run: wall seconds} from run-study's walltimes.txt (empty when there is none)."""
+    path = os.path.join(study_dir, "walltimes.txt")
+    out = {}
+    if os.path.isfile(path):
+        with open(path) as f:
+            for line in f:
+                w = line.split()
+                if len(w) >= 7 and not line.startswith("#"):
+                    out[w[0]] = int(w[6])
+    return out
+
+
+def markdown_tables(summary, walltimes=None):
+    """The study's numbers as markdown: the paper comparison, the fits, one row per run."""
+    walltimes = walltimes or {}
+    md = ["| quantity | paper | ours |", "| --- | --- | --- |"]
+    for c in summary["paper_comparison"]:
+        md.append("| %s | %s | %s%s |" % (c["quantity"].replace("|", "\\|"), _fmt(c["paper"]),
+                                          _fmt(c["ours"], "%.4g"),
+                                          " (partial run)" if c["partial"] else ""))
+    vs = summary.get("velocity_sweep")
+    if vs:
+        md += ["", "| fit of the friction coefficient over V | parameters | rms |",
+               "| --- | --- | --- |"]
+        for key, label in (("fit_exponential", "ours, a (1 - exp(-b V)) + c"),
+                           ("fit_tanh", "ours, a tanh(b V) + c V^0.1 + d")):
+            p = vs.get(key)
+            md.append("| %s | %s | %s |" % (label, ", ".join(
+                "%s = %.4g" % (k, v) for k, v in p.items() if k != "rms") if p else "no fit",
+                _fmt(p["rms"], "%.3g") if p else "-"))
+        md.append("| the paper, a tanh(b V) + c V^0.1 + d | %s | - |" % ", ".join(
+            "%s = %s" % kv for kv in PAPER_TANH.items()))
+    md += ["", "| run | V (m/s) | L2 held (K) | heat rule | slide (um) | mu (mean +- std) | "
+           "mean abs(mu(t)) | stick-slip spacing / a_CG | rise L4 (K) | rise L2 (K) | "
+           "friction heat (fJ) | frictional work (fJ) | wall (s) |",
+           "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for n, r in sorted(summary["runs"].items(), key=lambda kv: run_sort_key(kv[0])):
+        rise = r.get("T_rise") or {}
+        md.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            n + ("" if r["complete"] else " (partial %.0f %%)" % (
+                100 * (r.get("fraction_of_slide") or 0))),
+            r["V"], r["hold"] or "-", r.get("rule", "work"),
+            _fmt(r.get("distance_um"), "%.3f"),
+            "%+.4f +- %.4f" % (r["mu_mean"], r["mu_std"]) if r.get("mu_mean") is not None
+            else "-", _fmt(r.get("mean_abs_mu_t"), "%.3f"),
+            _fmt(r.get("stick_slip_spacing_over_aCG"), "%.3f"),
+            _fmt(rise.get("L4"), "%.2e"), _fmt(rise.get("L2"), "%.2e"),
+            _fmt(r.get("friction_heat_fJ"), "%.3g"), _fmt(r.get("frictional_work_fJ"), "%.3g"),
+            walltimes.get(n, "-")))
+    return "\n".join(md) + "\n"
+
+
+DOC_BEGIN = "<!-- results tables: analyze.py --update-doc; begin -->"
+DOC_END = "<!-- results tables: end -->"
+
+
+def update_doc(path, text):
+    """Replace the text between DOC_BEGIN and DOC_END in a markdown file."""
+    with open(path) as f:
+        doc = f.read()
+    i, j = doc.find(DOC_BEGIN), doc.find(DOC_END)
+    if i < 0 or j < i:
+        raise SystemExit("%s has no '%s' ... '%s' block" % (path, DOC_BEGIN, DOC_END))
+    with open(path, "w") as f:
+        f.write(doc[:i + len(DOC_BEGIN)] + "\n" + text + doc[j:])
+
+
 def analyze_single(run_dir, outdir, start_fraction=0.2, log=print):
     run = load_run(run_dir)
     if run["mu"] is None and run["temps"] is None:
@@ -923,6 +994,9 @@ def main(argv=None):
                     help="leave out this fraction of the slide as the transient (default 0.2)")
     ap.add_argument("--complete-only", action="store_true",
                     help="study: use only runs that wrote final.restart")
+    ap.add_argument("--update-doc", metavar="MD",
+                    help="study: also put the tables into this markdown file, between its "
+                    "'%s' and '%s' lines" % (DOC_BEGIN, DOC_END))
     a = ap.parse_args(argv)
     if a.single:
         if not os.path.isdir(a.single):
@@ -932,8 +1006,10 @@ def main(argv=None):
     else:
         if not os.path.isdir(a.study):
             ap.error("no study directory %s (run run-study, or use --single DIR)" % a.study)
-        analyze_study(a.study, a.outdir or os.path.join(a.study, "analysis"), a.start_fraction,
-                      a.complete_only)
+        summary = analyze_study(a.study, a.outdir or os.path.join(a.study, "analysis"),
+                                a.start_fraction, a.complete_only)
+        if a.update_doc:
+            update_doc(a.update_doc, summary["markdown"])
     return 0
 
 
