@@ -544,6 +544,37 @@ def fig_mu_cases(runs_by_case, results, path, start_fraction=0.2):
     plt.close(fig)
 
 
+def fig_stick_slip(run, res, path, start_fraction=0.2, window=8):
+    """Stick-slip: mu(x) over `window` a_CG of the steady part with its detected peaks, and the
+    spacing of consecutive peaks along the whole steady slide against a_CG."""
+    plt = _plt()
+    mu = run["mu"]
+    x, m = mu[:, 1], mu[:, 2]
+    s = orientation(m[steady_mask(x, start_fraction)])
+    pos = find_stick_slip_peaks(x, m, start_fraction=start_fraction, orient=s)
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(8, 5.2))
+    x0 = x[steady_mask(x, start_fraction)].min()
+    w = (x >= x0) & (x <= x0 + window * A_CG)
+    a1.plot(x[w] / A_CG, s * m[w], lw=0.8)
+    pw = pos[(pos >= x0) & (pos <= x0 + window * A_CG)]
+    a1.plot(pw / A_CG, np.interp(pw, x, s * m), "v", color="C3", label="detected peaks")
+    a1.set_xlabel("sliding distance / a_CG")
+    a1.set_ylabel("-mu" if s < 0 else "mu")
+    a1.legend(loc="upper right", fontsize=8)
+    a1.set_title("%s: stick-slip over %d a_CG of the steady slide" % (run["name"], window),
+                 fontsize=10)
+    if pos.size > 1:
+        a2.plot(0.5 * (pos[1:] + pos[:-1]) / A_CG, np.diff(pos) / A_CG, "o", ms=3,
+                label="median %.4f a_CG, %d peaks" % (np.median(np.diff(pos)) / A_CG, pos.size))
+    a2.axhline(1.0, color="k", lw=0.8, ls="--", label="a_CG (the paper)")
+    a2.set_xlabel("sliding distance / a_CG")
+    a2.set_ylabel("peak spacing / a_CG")
+    a2.legend(loc="upper right", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
+
+
 def fig_mu_velocity(sweep, extra, path):
     """sweep: dict with V, abs_mu, std, fits; extra: {case: (V, abs_mu, std)}."""
     plt = _plt()
@@ -693,6 +724,10 @@ def analyze_study(study_dir, outdir, start_fraction=0.2, complete_only=False, lo
             cmp_.append({"quantity": "stick-slip spacing / a_CG, Case %d" % c, "paper": 1.0,
                          "ours": r.get("stick_slip_spacing_over_aCG"),
                          "partial": not r["complete"]})
+    if 2 in by_case:
+        p = os.path.join(outdir, "fig_stick_slip_case2.png")
+        fig_stick_slip(by_case[2], results["case2_V50"], p, start_fraction)
+        summary["figures"].append(p)
     for c in (1, 2, 3):
         n = "case%d_V50" % c
         if n in runs and runs[n]["temps"] is not None and "T_rise" in results[n]:
@@ -962,6 +997,10 @@ def analyze_single(run_dir, outdir, start_fraction=0.2, log=print):
     if res.get("mu_mean") is not None:
         p = os.path.join(outdir, "fig2_mu.png")
         fig_mu_cases({run["case"] or 0: run}, {run["name"]: res}, p, start_fraction)
+        figs.append(p)
+    if res.get("stick_slip_npeaks"):
+        p = os.path.join(outdir, "fig_stick_slip.png")
+        fig_stick_slip(run, res, p, start_fraction)
         figs.append(p)
     if res.get("T_rise"):
         p4 = os.path.join(outdir, "fig4_layers.png")
