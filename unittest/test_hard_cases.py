@@ -14,52 +14,27 @@ of examples/friction-iron/in.friction-iron.  usage: test_hard_cases.py <lmp> <pl
   forces."""
 import os
 import re
-import subprocess
 import sys
 import tempfile
 
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "examples", "friction-iron"))
-import analyze  # noqa: E402
+from scene_run import Checks, run_scene
+import analyze  # noqa: E402  (examples/friction-iron, on the path through scene_run)
 
 lmp, plugindir, potentials = sys.argv[1:4]
-script = os.path.join(HERE, "..", "examples", "friction-iron", "in.friction-iron")
-env = dict(os.environ, LAMMPS_PLUGIN_PATH=plugindir, LAMMPS_POTENTIALS=potentials,
-           OMP_NUM_THREADS="1", OMPI_MCA_rmaps_base_oversubscribe="1")
-passed = failed = 0
-
-
-def check(what, ok, detail=""):
-    global passed, failed
-    print(("ok: " if ok else "FAILED: ") + what + (f" ({detail})" if detail else ""))
-    if ok:
-        passed += 1
-    else:
-        failed += 1
+check = Checks()
 
 
 def scene(out, nprocs=1, **var):
     """Run the scene into out with these variables; (return code, log text, mu rows, temps)."""
-    os.makedirs(out, exist_ok=True)
-    cmd = [lmp, "-in", script, "-var", "out", out, "-log", os.path.join(out, "log.lammps"),
-           "-screen", "none"]
-    for k, v in var.items():
-        cmd += ["-var", k, str(v)]
-    if nprocs > 1:
-        cmd = ["mpirun", "--oversubscribe", "-np", str(nprocs)] + cmd
-        if os.geteuid() == 0:
-            cmd.insert(1, "--allow-run-as-root")
-    run = subprocess.run(cmd, env=env, cwd=out, stdin=subprocess.DEVNULL, capture_output=True,
-                         text=True, timeout=600)
-    log = open(os.path.join(out, "log.lammps")).read()
+    rc, log = run_scene(lmp, plugindir, potentials, out, nprocs, **var)
     mu = temps = None
     if os.path.isfile(os.path.join(out, "mu.dat")):
         mu = analyze.read_ave_time(os.path.join(out, "mu.dat"))
     if os.path.isfile(os.path.join(out, "temps.dat")):
         temps = analyze.read_ave_time(os.path.join(out, "temps.dat"))
-    return run.returncode, log, mu, temps
+    return rc, log, mu, temps
 
 
 with tempfile.TemporaryDirectory() as tmp:
@@ -130,5 +105,4 @@ with tempfile.TemporaryDirectory() as tmp:
         check("contact across sub-domains: forces of 2 ranks = 1 rank within 1e-8", err < 1e-8,
               f"max relative difference {err:.2e}")
 
-print(f"{passed} passed, {failed} failed")
-sys.exit(1 if failed else 0)
+check.finish()

@@ -9,44 +9,21 @@ default work rule the friction heat of this scene is tiny and of either sign (do
 so no layer is reliably the hottest there."""
 import os
 import re
-import subprocess
 import sys
 import tempfile
 
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "examples", "friction-iron"))
-import analyze  # noqa: E402
+from scene_run import Checks, run_scene
+import analyze  # noqa: E402  (examples/friction-iron, on the path through scene_run)
 
 lmp, plugindir, potentials = sys.argv[1:4]
-passed = failed = 0
-
-
-def check(what, ok, detail=""):
-    global passed, failed
-    print(("ok: " if ok else "FAILED: ") + what + (f" ({detail})" if detail else ""))
-    if ok:
-        passed += 1
-    else:
-        failed += 1
-
+check = Checks()
 
 with tempfile.TemporaryDirectory() as out:
-    env = dict(os.environ, LAMMPS_PLUGIN_PATH=plugindir, LAMMPS_POTENTIALS=potentials,
-               OMP_NUM_THREADS="1", OMPI_MCA_rmaps_base_oversubscribe="1")
-    mpirun = ["mpirun", "--oversubscribe", "-np", "2"]
-    if os.geteuid() == 0:
-        mpirun.insert(1, "--allow-run-as-root")
-    script = os.path.join(HERE, "..", "examples", "friction-iron", "in.friction-iron")
-    # L1 positions at the end, to check that L1 stays where it was created
-    cmd = mpirun + [lmp, "-in", script, "-var", "quick", "1", "-var", "rule", "slip",
-                    "-var", "out", out,
-                    "-log", os.path.join(out, "log.lammps"), "-screen", "none"]
-    run = subprocess.run(cmd, env=env, cwd=out, stdin=subprocess.DEVNULL,
-                         capture_output=True, text=True, timeout=600)
-    check("the quick scene runs", run.returncode == 0, run.stderr[-500:])
-    log = open(os.path.join(out, "log.lammps")).read()
+    # L1 positions at the end (the dumps), to check that L1 stays where it was created
+    rc, log = run_scene(lmp, plugindir, potentials, out, nprocs=2, quick=1, rule="slip")
+    check("the quick scene runs", rc == 0, log[-500:] if rc else "")
     m = re.search(r"Loop time of [\d.]+ on \d+ procs for \d+ steps with (\d+) atoms", log)
     check("21,800 particles", m is not None and int(m.group(1)) == 21800)
     sizes = {g: n for n, g in re.findall(r"^\s*(\d+) atoms in group (\w+)\s*$", log, re.M)}
@@ -88,5 +65,4 @@ with tempfile.TemporaryDirectory() as out:
     check("L4 is the hottest layer and warms", rises[3] > 0 and
           int(np.argmax(rises)) == 3, "rises L1-L5 " + " ".join(f"{r:.3g}" for r in rises))
 
-print(f"{passed} passed, {failed} failed")
-sys.exit(1 if failed else 0)
+check.finish()
