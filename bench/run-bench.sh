@@ -5,9 +5,10 @@
 # median of the rounds and the ratios go to doc/performance.md.
 # Then scaling: blocks of about 1e4, 1e5 and 1e6 particles (time per particle-step and memory
 # per particle, tribo/sph against smd/ulsph), and the reference block on 1 and 2 MPI ranks and
-# on 1 rank x 2 OpenMP threads.  bench/performance-notes.md (hand-written) is appended.
+# on 1 rank x 2 OpenMP threads; then the knob study (bench/knobs).  bench/performance-notes.md
+# (hand-written) is appended.
 #   bench/run-bench.sh [rounds (3)] [steps per run (50)]
-#   BENCH_SCALING=0 bench/run-bench.sh ...     side by side only
+#   BENCH_SCALING=0 BENCH_KNOBS=0 bench/run-bench.sh ...   side by side only
 #   BENCH_SIZES="26 82" bench/run-bench.sh ...  other block sizes (nx = ny sites; nz = 15)
 set -euo pipefail
 top=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -119,6 +120,24 @@ if [ "${BENCH_SCALING:-1}" = 1 ]; then
     printf '| 1 MPI rank x 2 OpenMP threads (-sf omp -pk omp 2) | %s | %.2f | %.2f |\n' "$so" \
       "$(awk -v a="$so" -v b="$s1" 'BEGIN {print a / b}')" "$(awk -v a="$so" -v b="$s1" 'BEGIN {print a / b / 2}')"
   } >> "$top/doc/performance.md"
+fi
+if [ "${BENCH_KNOBS:-1}" = 1 ]; then
+  knobs=$(mktemp -d)
+  "$top/bench/knobs/run-knobs.sh" "$knobs"
+  {
+    echo
+    echo "## Speed against error: the knobs of pair tribo/sph (bench/knobs/run-knobs.sh)"
+    echo
+    echo "1-D heat conduction between iron half-bars at 300 K and 400 K (constant kappa and Cp,"
+    echo "particles frozen, t = 1 us) against the erf solution, and the speed of a longitudinal"
+    echo "standing wave against sqrt((K + 4G/3)/rho); one core; cost = LAMMPS's loop time.  Each row"
+    echo "changes one knob from the default (cutoff 3h, h fixed, spacing a = 0.855 um, courant 0.15)."
+    echo
+    cat "$knobs/knobs.md"
+    echo
+    echo "![error against cost](performance-knobs.png)"
+  } >> "$top/doc/performance.md"
+  rm -rf "$knobs"
 fi
 if [ -f "$top/bench/performance-notes.md" ]; then
   { echo; cat "$top/bench/performance-notes.md"; } >> "$top/doc/performance.md"

@@ -69,7 +69,9 @@ def main(runs, out_md, out_png):
     rows = []
     for name in sorted(os.listdir(runs)):
         d = os.path.join(runs, name)
-        if not os.path.isfile(os.path.join(d, "setting.txt")):
+        files = ("setting.txt", "heat.dump", "wave.dat", "log.heat", "log.wave")
+        if not all(os.path.isfile(os.path.join(d, f)) for f in files):
+            print("knobs.py: %s is incomplete, left out" % d)
             continue
         _, a, cut, hmode, courant = open(os.path.join(d, "setting.txt")).read().split()
         a, cut, courant = float(a), float(cut), float(courant)
