@@ -37,6 +37,8 @@ TEST_F(BadInput, PairStyleKeywords)
   EXPECT_LMP_ERROR(cmd("pair_style tribo/sph viscosity 0.1"), "pair_style tribo/sph viscosity");
   EXPECT_LMP_ERROR(cmd("pair_style tribo/sph viscosity -1 0"), "viscosity A and B must be >= 0");
   EXPECT_LMP_ERROR(cmd("pair_style tribo/sph eps 0"), "eps must be > 0");
+  EXPECT_LMP_ERROR(cmd("pair_style tribo/sph astress -0.3"), "astress must be >= 0");
+  EXPECT_LMP_ERROR(cmd("pair_style tribo/sph astress"), "pair_style tribo/sph astress");
   EXPECT_LMP_ERROR(cmd("pair_style tribo/sph stress plastic"), "stress must be 'elastic' or 'none'");
   EXPECT_LMP_ERROR(cmd("pair_style tribo/sph conduction maybe"), "Expected boolean");
 }

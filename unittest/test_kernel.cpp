@@ -120,3 +120,43 @@ TEST(Physics, JaumannRateMatchesMatrixAlgebra)
     EXPECT_NEAR(ds[0] + ds[1] + ds[2], 0.0, 1e-13);    // the deviator stays traceless
   }
 }
+
+TEST(Physics, ArtificialStressIsMinusEpsTimesTheTensilePart)
+{
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double eps = 0.3;
+  for (int trial = 0; trial < 20; trial++) {
+    Eigen::Matrix3d a;
+    a << u(gen), u(gen), u(gen), 0, u(gen), u(gen), 0, 0, u(gen);
+    a(1, 0) = a(0, 1);
+    a(2, 0) = a(0, 2);
+    a(2, 1) = a(1, 2);
+    // independent reference: Eigen's symmetric eigensolver
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(a);
+    Eigen::Matrix3d ref = Eigen::Matrix3d::Zero();
+    for (int k = 0; k < 3; k++)
+      if (es.eigenvalues()(k) > 0.0)
+        ref -= eps * es.eigenvalues()(k) * es.eigenvectors().col(k) *
+            es.eigenvectors().col(k).transpose();
+    const double av[6] = {a(0, 0), a(1, 1), a(2, 2), a(0, 1), a(0, 2), a(1, 2)};
+    double r[6];
+    artificial_stress(av, eps, r);
+    EXPECT_NEAR(r[0], ref(0, 0), 1e-12);
+    EXPECT_NEAR(r[1], ref(1, 1), 1e-12);
+    EXPECT_NEAR(r[2], ref(2, 2), 1e-12);
+    EXPECT_NEAR(r[3], ref(0, 1), 1e-12);
+    EXPECT_NEAR(r[4], ref(0, 2), 1e-12);
+    EXPECT_NEAR(r[5], ref(1, 2), 1e-12);
+  }
+  // all principal stresses compressive: no artificial stress at all
+  const double comp[6] = {-2.0, -1.0, -3.0, 0.5, 0.1, -0.2};
+  double r[6];
+  artificial_stress(comp, eps, r);
+  for (double c : r) EXPECT_EQ(c, 0.0);
+  // uniaxial tension along x: R = -eps sigma_xx along x only
+  const double uni[6] = {2.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  artificial_stress(uni, eps, r);
+  EXPECT_NEAR(r[0], -0.6, 1e-15);
+  for (int c = 1; c < 6; c++) EXPECT_NEAR(r[c], 0.0, 1e-15);
+}

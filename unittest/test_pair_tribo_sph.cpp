@@ -6,6 +6,7 @@
 #include "tribo_test.h"
 
 #include "compute.h"
+#include "domain.h"
 #include "modify.h"
 
 #include <Eigen/Dense>
@@ -47,6 +48,7 @@ double iron_kappa(double t)
 
 struct Options {
   bool newton, adaptive, stress, heat;
+  double astress;    // Monaghan's artificial stress factor (0: off)
 };
 
 const double ETA = 1.2, KCUT = 3.0, VA = 0.1, VB = 0.1, EPS = 0.01;
@@ -64,6 +66,18 @@ std::vector<Rates> brute_force(const std::vector<Particle> &p, const std::map<in
     c[i] = std::sqrt((m.bulk + 4.0 * g / 3.0) / p[i].rho);
     const double pres = m.bulk * (p[i].rho / m.rho0 - 1.0);
     sigma[i] = -pres * Matrix3d::Identity() + (o.stress ? p[i].s : Matrix3d::Zero());
+  }
+  // artificial stress: -eps times the tensile principal part of sigma/rho^2, and the mean
+  // spacing (m/rho0)^(1/3)
+  std::vector<Matrix3d> rart(n, Matrix3d::Zero());
+  std::vector<double> dp(n);
+  for (size_t i = 0; i < n; i++) {
+    dp[i] = std::cbrt(p[i].mass / mat.at(p[i].type).rho0);
+    Eigen::SelfAdjointEigenSolver<Matrix3d> es(sigma[i] / (p[i].rho * p[i].rho));
+    for (int k = 0; k < 3; k++)
+      if (es.eigenvalues()(k) > 0.0)
+        rart[i] -= o.astress * es.eigenvalues()(k) * es.eigenvectors().col(k) *
+            es.eigenvectors().col(k).transpose();
   }
   std::vector<Rates> out(n);
   for (size_t i = 0; i < n; i++) {
@@ -86,8 +100,15 @@ std::vector<Rates> brute_force(const std::vector<Particle> &p, const std::map<in
         const double phi = hij * vij.dot(rij) / (r * r + EPS * hij * hij);
         pi_ij = (-VA * 0.5 * (c[i] + c[j]) * phi + VB * phi * phi) / (0.5 * (p[i].rho + p[j].rho));
       }
-      const Matrix3d t = sigma[i] / (p[i].rho * p[i].rho) + sigma[j] / (p[j].rho * p[j].rho) -
+      Matrix3d t = sigma[i] / (p[i].rho * p[i].rho) + sigma[j] / (p[j].rho * p[j].rho) -
           pi_ij * Matrix3d::Identity();
+      if (o.astress > 0.0) {
+        const auto w = [&](double rr) {
+          const double qq = rr / hij;
+          return (2.5 - qq * qq) * std::exp(-qq * qq);
+        };
+        t += std::pow(w(r) / w(0.5 * (dp[i] + dp[j])), 4) * (rart[i] + rart[j]);
+      }
       acc += p[j].mass * t * gradw;
       drho += p[j].mass * vij.dot(gradw);
       const Matrix3d vjig = (p[j].v - p[i].v) * gradw.transpose();
@@ -156,9 +177,9 @@ TEST_P(PairBruteForce, RatesMatchIndependentSum)
   for (const auto &a : p)
     cmd(fmt::format("create_atoms {} single {:.17g} {:.17g} {:.17g} units box", a.type, a.x[0],
                     a.x[1], a.x[2]));
-  cmd(fmt::format("pair_style tribo/sph h {} stress {} conduction {}",
+  cmd(fmt::format("pair_style tribo/sph h {} stress {} conduction {} astress {}",
                   o.adaptive ? "adaptive hmax 1.2" : "fixed", o.stress ? "elastic" : "none",
-                  o.heat ? "yes" : "no"));
+                  o.heat ? "yes" : "no", o.astress));
   cmds({"pair_coeff 1 1 7.86 1.075e8 5.25e7", "pair_coeff 2 2 8.9 1.4e8 4.8e7", "pair_coeff 1 2",
         "fix sph all tribo/sph"});
   if (o.heat) cmd("fix heat all tribo/heat Fe.thermal");
@@ -214,13 +235,15 @@ TEST_P(PairBruteForce, RatesMatchIndependentSum)
 
 INSTANTIATE_TEST_SUITE_P(
     Variants, PairBruteForce,
-    ::testing::Values(Options{true, false, true, true}, Options{false, false, true, true},
-                      Options{true, true, true, true}, Options{false, true, true, false},
-                      Options{true, false, false, false}, Options{false, false, false, true}),
+    ::testing::Values(Options{true, false, true, true, 0.0}, Options{false, false, true, true, 0.0},
+                      Options{true, true, true, true, 0.0}, Options{false, true, true, false, 0.0},
+                      Options{true, false, false, false, 0.0}, Options{false, false, false, true, 0.0},
+                      Options{true, true, true, true, 0.3}, Options{false, false, true, false, 0.3}),
     [](const ::testing::TestParamInfo<Options> &info) {
       const Options &o = info.param;
       return std::string(o.newton ? "NewtonOn" : "NewtonOff") + (o.adaptive ? "Adaptive" : "Fixed") +
-          (o.stress ? "Stress" : "NoStress") + (o.heat ? "Heat" : "NoHeat");
+          (o.stress ? "Stress" : "NoStress") + (o.heat ? "Heat" : "NoHeat") +
+          (o.astress > 0.0 ? "ArtificialStress" : "");
     });
 
 // tribo/sph/omp (package omp 2) equals tribo/sph: forces, rates and virial of one evaluation
@@ -290,3 +313,53 @@ INSTANTIATE_TEST_SUITE_P(Newton, PairOMP, ::testing::Values("on", "off"),
                          [](const ::testing::TestParamInfo<const char *> &i) {
                            return std::string("Newton") + (i.param[1] == 'n' ? "On" : "Off");
                          });
+
+// The tensile instability and its remedy: an iron block stretched along x at a constant rate
+// (fix deform with remap v, periodic) pairs up its lattice planes at about 1 % strain; with
+// Monaghan's artificial stress (astress 0.3) it stays uniform past that.  Measured: at step 500
+// (1.2 % strain, about 1.5 GPa tension) the closest pair is 0.90 a without, 1.00 a with it
+// (a = 0.855 um, the unstretched spacing; with it the block pairs up too by 1.6 %).
+class TensileInstability : public TriboTest::LammpsTest {
+ protected:
+  double closest_pair_after(double astress, int nsteps)
+  {
+    cmds({"units micro", "atom_style atomic", "atom_modify map array", "boundary p p p",
+          "lattice sc 0.855", "region box block 0 20 0 6 0 6", "create_box 1 box",
+          "create_atoms 1 box", "mass 1 4.9128", "comm_modify vel yes",
+          fmt::format("pair_style tribo/sph astress {}", astress),
+          "pair_coeff 1 1 7.86 1.075e8 5.25e7", "fix sph all tribo/sph",
+          "fix pull all deform 1 x erate 0.8 remap v", "variable vx atom 0.8*x",
+          "velocity all set v_vx NULL NULL units box",
+          "velocity all create 0.01 4711 units box loop geom sum yes", "timestep 3e-5",
+          fmt::format("run {} post no", nsteps)});
+    auto *atom = lmp->atom;
+    const int n = 720;
+    std::vector<double> mine(3 * n, 0.0), x(3 * n);
+    for (int i = 0; i < atom->nlocal; i++)
+      for (int k = 0; k < 3; k++) mine[3 * (atom->tag[i] - 1) + k] = atom->x[i][k];
+    MPI_Allreduce(mine.data(), x.data(), 3 * n, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    const double *prd = lmp->domain->prd;
+    double best = 1e30;
+    for (int i = 0; i < n; i++)
+      for (int j = i + 1; j < n; j++) {
+        double rsq = 0.0;
+        for (int k = 0; k < 3; k++) {
+          double d = x[3 * i + k] - x[3 * j + k];
+          d -= prd[k] * std::round(d / prd[k]);
+          rsq += d * d;
+        }
+        best = std::min(best, rsq);
+      }
+    return std::sqrt(best);
+  }
+};
+
+TEST_F(TensileInstability, PlanesPairWithoutArtificialStressNotWithIt)
+{
+  const double plain = closest_pair_after(0.0, 500);
+  close();
+  open();
+  const double remedied = closest_pair_after(0.3, 500);
+  EXPECT_LT(plain, 0.95 * 0.855);
+  EXPECT_GT(remedied, 0.99 * 0.855);
+}

@@ -27,8 +27,10 @@
 using namespace LAMMPS_NS;
 using namespace TriboSPH;
 
-// layout of the per-atom prep record
+// layout of the per-atom prep record, and of the artificial-stress record (its own array,
+// allocated only when the term is on, so that the pass without it reads no more memory)
 enum { PA0 = 0, PH = 6, PC, PM, PK, PT, PRHO, PVOL, NPREP };
+enum { AR0 = 0, ADP = 6, NAPREP };
 enum { COMM_STRESS = 1, COMM_HEAT = 2 };
 
 /* ---------------------------------------------------------------------- */
@@ -36,7 +38,7 @@ enum { COMM_STRESS = 1, COMM_HEAT = 2 };
 PairTriboSPH::PairTriboSPH(LAMMPS *lmp) :
     Pair(lmp), rho0(nullptr), bulk(nullptr), shear(nullptr), matflag(nullptr), hcut(nullptr),
     nmax(0), drho(nullptr), dedt(nullptr), dsdt(nullptr), lgrad(nullptr),
-    prep(nullptr), comm_mode(0), heat_on(0), fix_sph(nullptr), fix_heat(nullptr)
+    prep(nullptr), aprep(nullptr), comm_mode(0), heat_on(0), fix_sph(nullptr), fix_heat(nullptr)
 {
   restartinfo = 1;
   writedata = 1;
@@ -50,6 +52,7 @@ PairTriboSPH::PairTriboSPH(LAMMPS *lmp) :
   hgrow = 1.1;
   visc_a = visc_b = 0.1;
   eps = 0.01;
+  astress = 0.0;
   stress_flag = 1;
   conduction_flag = 1;
 
@@ -67,6 +70,7 @@ PairTriboSPH::~PairTriboSPH()
   memory->destroy(dsdt);
   memory->destroy(lgrad);
   memory->destroy(prep);
+  memory->destroy(aprep);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -147,6 +151,12 @@ void PairTriboSPH::settings(int narg, char **arg)
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style tribo/sph eps", error);
       eps = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (eps <= 0.0) error->all(FLERR, "Pair style tribo/sph eps must be > 0, got {}", eps);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "astress") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style tribo/sph astress", error);
+      astress = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (astress < 0.0)
+        error->all(FLERR, "Pair style tribo/sph astress must be >= 0 (0: off), got {}", astress);
       iarg += 2;
     } else if (strcmp(arg[iarg], "stress") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style tribo/sph stress", error);
@@ -291,20 +301,23 @@ double PairTriboSPH::smoothing_length_of(int i) const
 
 void PairTriboSPH::grow_scratch()
 {
-  if (atom->nmax <= nmax) return;
-  nmax = atom->nmax;
-  memory->destroy(drho);
-  memory->destroy(dedt);
-  memory->destroy(dsdt);
-  memory->destroy(lgrad);
-  memory->destroy(prep);
-  memory->create(drho, nmax, "tribo/sph:drho");
-  memory->create(dedt, nmax, "tribo/sph:dedt");
-  memory->create(prep, nmax, NPREP, "tribo/sph:prep");
-  if (stress_flag) {
-    memory->create(dsdt, nmax, 6, "tribo/sph:dsdt");
-    memory->create(lgrad, nmax, 9, "tribo/sph:lgrad");
+  if (atom->nmax > nmax) {
+    nmax = atom->nmax;
+    memory->destroy(drho);
+    memory->destroy(dedt);
+    memory->destroy(dsdt);
+    memory->destroy(lgrad);
+    memory->destroy(prep);
+    memory->destroy(aprep);
+    memory->create(drho, nmax, "tribo/sph:drho");
+    memory->create(dedt, nmax, "tribo/sph:dedt");
+    memory->create(prep, nmax, NPREP, "tribo/sph:prep");
+    if (stress_flag) {
+      memory->create(dsdt, nmax, 6, "tribo/sph:dsdt");
+      memory->create(lgrad, nmax, 9, "tribo/sph:lgrad");
+    }
   }
+  if (astress > 0.0 && !aprep) memory->create(aprep, nmax, NAPREP, "tribo/sph:aprep");
 }
 
 /* ----------------------------------------------------------------------
@@ -344,6 +357,10 @@ void PairTriboSPH::prepare_atoms(int nall)
     pi[PM] = mi;
     pi[PRHO] = rhoi;
     pi[PVOL] = mi / rhoi;
+    if (astress > 0.0) {
+      artificial_stress(pi + PA0, astress, aprep[i] + AR0);
+      aprep[i][ADP] = std::cbrt(mi / rho0[itype]);
+    }
     if (heat_on) {
       pi[PT] = temp[i];
       pi[PK] = fix_heat->conductivity(temp[i]);
@@ -405,28 +422,26 @@ void PairTriboSPH::finish_rates()
    the switched-off physics costs nothing: one instantiation per combination
 ------------------------------------------------------------------------- */
 
+template <int KEY>
+void PairTriboSPH::eval_key(PairTriboSPH *p, int ifrom, int ito, const Accum &acc)
+{
+  p->eval<(KEY >> 4) & 1, (KEY >> 3) & 1, (KEY >> 2) & 1, (KEY >> 1) & 1, KEY & 1>(ifrom, ito, acc);
+}
+
+template <int... KEYS>
+void PairTriboSPH::eval_dispatch(std::integer_sequence<int, KEYS...>, int key, int ifrom, int ito,
+                                 const Accum &acc)
+{
+  using Fn = void (*)(PairTriboSPH *, int, int, const Accum &);
+  static constexpr Fn table[] = {&PairTriboSPH::eval_key<KEYS>...};
+  table[key](this, ifrom, ito, acc);
+}
+
 void PairTriboSPH::eval_range(int ifrom, int ito, const Accum &acc)
 {
-  const int key = (evflag ? 8 : 0) | (stress_flag ? 4 : 0) | (heat_on ? 2 : 0) |
-      (force->newton_pair ? 1 : 0);
-  switch (key) {
-    case 0: eval<0, 0, 0, 0>(ifrom, ito, acc); break;
-    case 1: eval<0, 0, 0, 1>(ifrom, ito, acc); break;
-    case 2: eval<0, 0, 1, 0>(ifrom, ito, acc); break;
-    case 3: eval<0, 0, 1, 1>(ifrom, ito, acc); break;
-    case 4: eval<0, 1, 0, 0>(ifrom, ito, acc); break;
-    case 5: eval<0, 1, 0, 1>(ifrom, ito, acc); break;
-    case 6: eval<0, 1, 1, 0>(ifrom, ito, acc); break;
-    case 7: eval<0, 1, 1, 1>(ifrom, ito, acc); break;
-    case 8: eval<1, 0, 0, 0>(ifrom, ito, acc); break;
-    case 9: eval<1, 0, 0, 1>(ifrom, ito, acc); break;
-    case 10: eval<1, 0, 1, 0>(ifrom, ito, acc); break;
-    case 11: eval<1, 0, 1, 1>(ifrom, ito, acc); break;
-    case 12: eval<1, 1, 0, 0>(ifrom, ito, acc); break;
-    case 13: eval<1, 1, 0, 1>(ifrom, ito, acc); break;
-    case 14: eval<1, 1, 1, 0>(ifrom, ito, acc); break;
-    default: eval<1, 1, 1, 1>(ifrom, ito, acc); break;
-  }
+  const int key = (evflag ? 16 : 0) | (stress_flag ? 8 : 0) | (heat_on ? 4 : 0) |
+      (force->newton_pair ? 2 : 0) | (astress > 0.0 ? 1 : 0);
+  eval_dispatch(std::make_integer_sequence<int, 32>(), key, ifrom, ito, acc);
 }
 
 /* ----------------------------------------------------------------------
@@ -434,7 +449,7 @@ void PairTriboSPH::eval_range(int ifrom, int ito, const Accum &acc)
    for eqs. (1)-(3), into the accumulators given (the style's own, or a thread's)
 ------------------------------------------------------------------------- */
 
-template <int EVFLAG, int STRESS, int HEAT, int NEWTON>
+template <int EVFLAG, int STRESS, int HEAT, int NEWTON, int ASTRESS>
 void PairTriboSPH::eval(int ifrom, int ito, const Accum &acc)
 {
   double **x = atom->x;
@@ -482,6 +497,13 @@ void PairTriboSPH::eval(int ifrom, int ito, const Accum &acc)
       asum[0] -= piij;
       asum[1] -= piij;
       asum[2] -= piij;
+      if (ASTRESS) {
+        // (R_i + R_j) f^4, f = W(r) / W(mean spacing): strongest between close pairs
+        const double *ai = aprep[i], *aj = aprep[j];
+        const double fw = kernel_w(std::sqrt(rsq), hij) / kernel_w(0.5 * (ai[ADP] + aj[ADP]), hij);
+        const double f4 = (fw * fw) * (fw * fw);
+        for (int k = 0; k < 6; k++) asum[k] += f4 * (ai[AR0 + k] + aj[AR0 + k]);
+      }
       double tg[3];
       sym_times(asum, dx, tg);
       tg[0] *= fk;
@@ -682,6 +704,7 @@ void PairTriboSPH::write_restart_settings(FILE *fp)
   fwrite(&eps, sizeof(double), 1, fp);
   fwrite(&stress_flag, sizeof(int), 1, fp);
   fwrite(&conduction_flag, sizeof(int), 1, fp);
+  fwrite(&astress, sizeof(double), 1, fp);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -698,6 +721,7 @@ void PairTriboSPH::read_restart_settings(FILE *fp)
     utils::sfread(FLERR, &eps, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, &stress_flag, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &conduction_flag, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &astress, sizeof(double), 1, fp, nullptr, error);
   }
   MPI_Bcast(&kcut, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&hmode, 1, MPI_INT, 0, world);
@@ -707,6 +731,7 @@ void PairTriboSPH::read_restart_settings(FILE *fp)
   MPI_Bcast(&visc_b, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&eps, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&stress_flag, 1, MPI_INT, 0, world);
+  MPI_Bcast(&astress, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&conduction_flag, 1, MPI_INT, 0, world);
 }
 
@@ -753,6 +778,7 @@ double PairTriboSPH::memory_usage()
 {
   double bytes = Pair::memory_usage();
   bytes += (double) nmax * (2 + NPREP) * sizeof(double);
+  if (aprep) bytes += (double) nmax * NAPREP * sizeof(double);
   if (stress_flag) bytes += (double) nmax * 15 * sizeof(double);
   return bytes;
 }

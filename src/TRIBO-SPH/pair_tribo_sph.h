@@ -14,6 +14,8 @@ PairStyle(tribo/sph,PairTriboSPH);
 
 #include "pair.h"
 
+#include <utility>
+
 namespace LAMMPS_NS {
 
 class FixTriboSPH;
@@ -64,6 +66,7 @@ class PairTriboSPH : public Pair {
   double eta;                   // h = eta (m/rho)^{1/3}
   double hgrow;                 // adaptive h may grow to hgrow * h(rho0) before the cutoff is hit
   double visc_a, visc_b, eps;    // Monaghan viscosity and the r^2 regulariser
+  double astress;               // Monaghan's artificial stress factor (0: off)
   int stress_flag;              // deviatoric stress on/off
   int conduction_flag;          // conduction wanted (active only with fix tribo/heat)
 
@@ -77,7 +80,8 @@ class PairTriboSPH : public Pair {
   double *drho, *dedt;
   double **dsdt;    // deviatoric stress rate (6)
   double **lgrad;    // velocity gradient L (9)
-  double **prep;    // per atom: A = sigma/rho^2 (6), h, c, mass, kappa, T, 1/rho
+  double **prep;    // per atom: A = sigma/rho^2 (6), h, c, mass, kappa, T, rho, volume
+  double **aprep;    // per atom, with astress: artificial stress R (6), mean particle spacing
 
   int comm_mode;    // what forward/reverse comm carries now (bit 1: stress, bit 2: heat)
   int heat_on;      // conduction active in this run
@@ -96,7 +100,13 @@ class PairTriboSPH : public Pair {
   void start_pass();
   void finish_rates();
   void eval_range(int, int, const Accum &);
-  template <int EVFLAG, int STRESS, int HEAT, int NEWTON> void eval(int, int, const Accum &);
+  template <int EVFLAG, int STRESS, int HEAT, int NEWTON, int ASTRESS>
+  void eval(int, int, const Accum &);
+  // one instantiation per combination of switches, chosen by a table (bit 4: evflag,
+  // 3: stress, 2: heat, 1: newton, 0: artificial stress)
+  template <int KEY> static void eval_key(PairTriboSPH *, int, int, const Accum &);
+  template <int... KEYS>
+  void eval_dispatch(std::integer_sequence<int, KEYS...>, int, int, int, const Accum &);
   void tally_virial(int, int, int, int, double, double, double, const double *, const Accum &);
 };
 

@@ -4,12 +4,14 @@
 ------------------------------------------------------------------------- */
 
 // The local physics of the solid, one small stateless function each: equation of state,
-// sound speed, smoothing length, Monaghan viscosity, Cleary-Monaghan conduction and the
-// Hooke/Jaumann stress rate.  Symmetric tensors are stored as 6 values in LAMMPS's virial
+// sound speed, smoothing length, Monaghan viscosity, Cleary-Monaghan conduction, the
+// Hooke/Jaumann stress rate and Monaghan's artificial stress.  Symmetric tensors are stored as 6 values in LAMMPS's virial
 // order xx, yy, zz, xy, xz, yz; a full 3x3 tensor as 9 values row-major (L[a][b] = dv_a/dx_b).
 
 #ifndef LMP_TRIBO_SPH_PHYSICS_H
 #define LMP_TRIBO_SPH_PHYSICS_H
+
+#include "math_eigen.h"
 
 #include <cmath>
 
@@ -86,6 +88,22 @@ inline void sym_times(const double *m, const double *x, double *y)
   y[0] = m[0] * x[0] + m[3] * x[1] + m[4] * x[2];
   y[1] = m[3] * x[0] + m[1] * x[1] + m[5] * x[2];
   y[2] = m[4] * x[0] + m[5] * x[1] + m[2] * x[2];
+}
+
+// Artificial stress against the tensile instability (Monaghan 2000; Gray, Monaghan & Swift
+// 2001): R = -eps * (the positive principal part of A), A = sigma/rho^2, both 6 values.
+// Compressive principal directions get nothing, so a solid in compression is unchanged.
+inline void artificial_stress(const double *a, double eps, double *r)
+{
+  const double m[3][3] = {{a[0], a[3], a[4]}, {a[3], a[1], a[5]}, {a[4], a[5], a[2]}};
+  double lam[3], vec[3][3];    // eigenvector k in column k
+  MathEigen::jacobi3(m, lam, vec);
+  static constexpr int ia[6] = {0, 1, 2, 0, 0, 1}, ib[6] = {0, 1, 2, 1, 2, 2};
+  for (int c = 0; c < 6; c++) r[c] = 0.0;
+  for (int k = 0; k < 3; k++) {
+    if (lam[k] <= 0.0) continue;
+    for (int c = 0; c < 6; c++) r[c] -= eps * lam[k] * vec[ia[c]][k] * vec[ib[c]][k];
+  }
 }
 
 }    // namespace TriboSPH
