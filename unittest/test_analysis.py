@@ -249,6 +249,9 @@ class TestStudy(unittest.TestCase):
         vs = res["velocity_sweep"]
         self.assertEqual(vs["V"], list(range(10, 101, 10)))
         self.assertNotIn("case2_V50_slip", vs["runs"])
+        # the full-slide V = 50 run enters the sweep cut to the others' 2.565 um
+        self.assertEqual(vs["cut_to_slide"], ["case2_V50"])
+        self.assertAlmostEqual(vs["slide_um"], 2.565, places=6)
         np.testing.assert_allclose(vs["abs_mu"], [an.tanh_form(V, **true) for V in vs["V"]],
                                    atol=2e-3)
         slip = res["runs"]["case2_V50_slip"]

@@ -598,6 +598,8 @@ def fig_mu_velocity(sweep, extra, path):
     ax.plot(Vf, paper_tanh(Vf), "C2:", lw=2, label="paper: 0.1492 tanh(0.0781 V)+...")
     ax.set_xlabel("sliding velocity V (m/s)")
     ax.set_ylabel("friction coefficient |mu|  (bars: std of mu over the slide)")
+    ax.set_title("each point: mean over the last 80 %% of the first %.3f um (%.1f a_CG) of "
+                 "slide" % (sweep["slide_um"], sweep["slide_um"] / A_CG), fontsize=9)
     ax.set_xlim(0, Vf.max())
     ax.legend(fontsize=7)
     fig.tight_layout()
@@ -684,6 +686,14 @@ def _clean(obj):
 def _partial(res):
     return "" if res.get("complete") else " (partial %.0f%%)" % (100 * (res.get(
         "fraction_of_slide") or 0))
+
+
+def sweep_result(run, res, length, start_fraction=0.2):
+    """res, or the numbers of the run's first `length` um of slide when it slid farther."""
+    if res["distance_um"] <= 1.02 * length:
+        return res
+    cut = dict(run, mu=run["mu"][run["mu"][:, 1] <= length], temps=None, length=length)
+    return analyze_run(cut, start_fraction)
 
 
 def analyze_study(study_dir, outdir, start_fraction=0.2, complete_only=False, log=print):
@@ -782,10 +792,15 @@ def analyze_study(study_dir, outdir, start_fraction=0.2, complete_only=False, lo
                 and results[n]["V"] is not None and results[n]["rule"] == "work")
     if vs:
         V = [v for v, _ in vs]
-        sweep = {"runs": [n for _, n in vs], "V": V,
-                 "mu_mean": [results[n]["mu_mean"] for _, n in vs],
-                 "abs_mu": [results[n]["abs_mu_mean"] for _, n in vs],
-                 "std": [results[n]["mu_std"] for _, n in vs],
+        # runs that slid farther than the shortest sweep run are cut to its length here, so
+        # that every point of mu(V) covers the same slide
+        length = min(results[n]["distance_um"] for _, n in vs)
+        sres = {n: sweep_result(runs[n], results[n], length, start_fraction) for _, n in vs}
+        sweep = {"runs": [n for _, n in vs], "V": V, "slide_um": length,
+                 "cut_to_slide": [n for _, n in vs if sres[n] is not results[n]],
+                 "mu_mean": [sres[n]["mu_mean"] for _, n in vs],
+                 "abs_mu": [sres[n]["abs_mu_mean"] for _, n in vs],
+                 "std": [sres[n]["mu_std"] for _, n in vs],
                  "complete": [results[n]["complete"] for _, n in vs],
                  "paper_tanh": [float(paper_tanh(v)) for v in V]}
         for key, fn, pn, model in (("fit_exponential", fit_exponential, ["a", "b", "c"],
@@ -800,8 +815,9 @@ def analyze_study(study_dir, outdir, start_fraction=0.2, complete_only=False, lo
         sweep["rms_vs_paper_tanh"] = float(np.sqrt(np.mean(
             (np.array(sweep["abs_mu"]) - np.array(sweep["paper_tanh"])) ** 2)))
         summary["velocity_sweep"] = sweep
-        extra = {c: (50, results[r["name"]]["abs_mu_mean"], results[r["name"]]["mu_std"])
-                 for c, r in by_case.items() if c != 2}
+        cut = {c: sweep_result(r, results[r["name"]], length, start_fraction)
+               for c, r in by_case.items() if c != 2}
+        extra = {c: (50, cut[c]["abs_mu_mean"], cut[c]["mu_std"]) for c in cut}
         p = os.path.join(outdir, "fig3_mu_velocity.png")
         fig_mu_velocity(sweep, extra, p)
         summary["figures"].append(p)
