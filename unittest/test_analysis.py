@@ -257,6 +257,16 @@ class TestStudy(unittest.TestCase):
         slip = res["runs"]["case2_V50_slip"]
         self.assertEqual((slip["rule"], slip["friction_heat_fJ"]), ("slip", 123.5))
         self.assertAlmostEqual(res["runs"]["case2_V10"]["fraction_of_slide"], 1.0, places=6)
+        # complete without final.restart when run-study's walltime says exit status 0
+        d = os.path.join(self.dir, "case2_V20")
+        os.remove(os.path.join(d, "final.restart"))
+        self.assertFalse(an.load_run(d)["complete"])
+        with open(os.path.join(d, "walltime"), "w") as f:
+            f.write("# segment start end wall_s rc log\n1 a b 12 0 log.lammps\n")
+        self.assertTrue(an.load_run(d)["complete"])
+        with open(os.path.join(d, "walltime"), "a") as f:
+            f.write("2 a b 3 1 log.resume1\n")
+        self.assertFalse(an.load_run(d)["complete"])
         hs = res["temperature_sweep"][10]
         self.assertEqual(hs["T"], [200, 300, 400])
         self.assertLess(hs["relative_spread"], 1e-6)

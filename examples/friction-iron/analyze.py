@@ -406,11 +406,23 @@ def friction_heat_from_log(run_dir):
     return value
 
 
+def last_segment_ok(run_dir):
+    """True when run-study's walltime file ends with a segment of exit status 0."""
+    path = os.path.join(run_dir, "walltime")
+    if not os.path.isfile(path):
+        return False
+    rows = [l.split() for l in open(path) if l.strip() and not l.startswith("#")]
+    return bool(rows) and len(rows[-1]) >= 5 and rows[-1][4] == "0"
+
+
 def load_run(run_dir):
     """A run's data and parameters as a dict (mu, temps: arrays or None)."""
     run = {"dir": run_dir, "name": os.path.basename(os.path.normpath(run_dir))}
     run.update(run_params(run_dir))
-    run["complete"] = os.path.isfile(os.path.join(run_dir, "final.restart"))
+    # finished: final.restart is there, or (a copy of the run without its restart files)
+    # run-study's walltime file says its last segment ended with exit status 0
+    run["complete"] = (os.path.isfile(os.path.join(run_dir, "final.restart"))
+                       or last_segment_ok(run_dir))
     run["friction_heat_fJ"] = friction_heat_from_log(run_dir)
     for key, fname in (("mu", "mu.dat"), ("temps", "temps.dat")):
         path = os.path.join(run_dir, fname)
