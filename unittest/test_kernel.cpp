@@ -139,15 +139,11 @@ TEST(Physics, ArtificialStressIsMinusEpsTimesTheTensilePart)
       if (es.eigenvalues()(k) > 0.0)
         ref -= eps * es.eigenvalues()(k) * es.eigenvectors().col(k) *
             es.eigenvectors().col(k).transpose();
-    const double av[6] = {a(0, 0), a(1, 1), a(2, 2), a(0, 1), a(0, 2), a(1, 2)};
-    double r[6];
+    static constexpr int ia[6] = {0, 1, 2, 0, 0, 1}, ib[6] = {0, 1, 2, 1, 2, 2};
+    double av[6], r[6];
+    for (int c = 0; c < 6; c++) av[c] = a(ia[c], ib[c]);
     artificial_stress(av, eps, r);
-    EXPECT_NEAR(r[0], ref(0, 0), 1e-12);
-    EXPECT_NEAR(r[1], ref(1, 1), 1e-12);
-    EXPECT_NEAR(r[2], ref(2, 2), 1e-12);
-    EXPECT_NEAR(r[3], ref(0, 1), 1e-12);
-    EXPECT_NEAR(r[4], ref(0, 2), 1e-12);
-    EXPECT_NEAR(r[5], ref(1, 2), 1e-12);
+    for (int c = 0; c < 6; c++) EXPECT_NEAR(r[c], ref(ia[c], ib[c]), 1e-12) << c;
   }
   // all principal stresses compressive: no artificial stress at all
   const double comp[6] = {-2.0, -1.0, -3.0, 0.5, 0.1, -0.2};

@@ -65,12 +65,7 @@ PairTriboSPH::PairTriboSPH(LAMMPS *lmp) :
 PairTriboSPH::~PairTriboSPH()
 {
   if (copymode) return;
-  memory->destroy(drho);
-  memory->destroy(dedt);
-  memory->destroy(dsdt);
-  memory->destroy(lgrad);
-  memory->destroy(prep);
-  memory->destroy(aprep);
+  free_scratch();
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -299,16 +294,23 @@ double PairTriboSPH::smoothing_length_of(int i) const
 
 /* ---------------------------------------------------------------------- */
 
+void PairTriboSPH::free_scratch()
+{
+  memory->destroy(drho);
+  memory->destroy(dedt);
+  memory->destroy(dsdt);
+  memory->destroy(lgrad);
+  memory->destroy(prep);
+  memory->destroy(aprep);
+}
+
+/* ---------------------------------------------------------------------- */
+
 void PairTriboSPH::grow_scratch()
 {
   if (atom->nmax > nmax) {
     nmax = atom->nmax;
-    memory->destroy(drho);
-    memory->destroy(dedt);
-    memory->destroy(dsdt);
-    memory->destroy(lgrad);
-    memory->destroy(prep);
-    memory->destroy(aprep);
+    free_scratch();
     memory->create(drho, nmax, "tribo/sph:drho");
     memory->create(dedt, nmax, "tribo/sph:dedt");
     memory->create(prep, nmax, NPREP, "tribo/sph:prep");

@@ -96,6 +96,7 @@ class PairTriboSPH : public Pair {
 
   void allocate();
   void grow_scratch();
+  void free_scratch();
   void prepare_atoms(int);
   void start_pass();
   void finish_rates();
