@@ -5,8 +5,9 @@
 
 // The local physics of the solid, one small stateless function each: equation of state,
 // sound speed, smoothing length, Monaghan viscosity, Cleary-Monaghan conduction, the
-// Hooke/Jaumann stress rate and Monaghan's artificial stress.  Symmetric tensors are stored as 6 values in LAMMPS's virial
-// order xx, yy, zz, xy, xz, yz; a full 3x3 tensor as 9 values row-major (L[a][b] = dv_a/dx_b).
+// Hooke/Jaumann stress rate and Monaghan's artificial stress.  Symmetric tensors are stored
+// as 6 values in LAMMPS's virial order xx, yy, zz, xy, xz, yz; a full 3x3 tensor as 9 values
+// row-major (L[a][b] = dv_a/dx_b).
 
 #ifndef LMP_TRIBO_SPH_PHYSICS_H
 #define LMP_TRIBO_SPH_PHYSICS_H
