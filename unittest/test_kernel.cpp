@@ -50,6 +50,25 @@ TEST(Kernel, DerivativeMatchesFiniteDifference)
   }
 }
 
+// the vectorisable exponential of the pair loop against the C library's, over the whole
+// range the kernel uses and beyond (the clamp below -708)
+TEST(Kernel, ExponentialMatchesTheLibraryToTwoUlp)
+{
+  std::mt19937_64 gen(2026);
+  std::uniform_real_distribution<double> wide(-708.0, 0.0), narrow(-20.0, 0.0);
+  double worst = 0.0;
+  for (int k = 0; k < 200000; k++) {
+    const double x = (k % 2) ? wide(gen) : narrow(gen);
+    const double ref = std::exp(x);
+    worst = std::max(worst, std::fabs(exp_neg(x) - ref) / ref);
+  }
+  EXPECT_LT(worst, 4.5e-16);
+  EXPECT_EQ(exp_neg(0.0), 1.0);
+  EXPECT_EQ(exp_neg(-std::log(2.0) * 10.0), std::ldexp(1.0, -10));
+  EXPECT_DOUBLE_EQ(exp_neg(-800.0), std::exp(-708.0));    // clamped, never a denormal or 0
+  EXPECT_GT(exp_neg(-1.0e300), 0.0);
+}
+
 TEST(Kernel, ValuesAtKnownPoints)
 {
   EXPECT_NEAR(kernel_w(0.0, 1.0), 2.5 / std::pow(M_PI, 1.5), 1.0e-15);

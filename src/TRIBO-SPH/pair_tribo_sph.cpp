@@ -354,7 +354,11 @@ void PairTriboSPH::prepare_atoms(int nall)
       pi[PA0 + 0] = pi[PA0 + 1] = pi[PA0 + 2] = -p * inv2;
       pi[PA0 + 3] = pi[PA0 + 4] = pi[PA0 + 5] = 0.0;
     }
-    pi[PH] = smoothing_length(mi, (hmode == HADAPTIVE) ? rhoi : rho0[itype], eta);
+    // fixed h with per-type masses is the type's h (set in init_style): no cube root per step
+    if (hmode == HFIXED && !rmass)
+      pi[PH] = hcut[itype];
+    else
+      pi[PH] = smoothing_length(mi, (hmode == HADAPTIVE) ? rhoi : rho0[itype], eta);
     pi[PC] = sound_speed_of(itype, rhoi);
     pi[PM] = mi;
     pi[PRHO] = rhoi;
@@ -448,20 +452,32 @@ void PairTriboSPH::eval_range(int ifrom, int ito, const Accum &acc)
 
 /* ----------------------------------------------------------------------
    the one neighbour pass over list entries [ifrom, ito): force, d rho/dt, du/dt and L,
-   for eqs. (1)-(3), into the accumulators given (the style's own, or a thread's)
+   for eqs. (1)-(3), into the accumulators given (the style's own, or a thread's).
+   The j loop runs on SIMD lanes: the per-atom arrays are read and written through their
+   contiguous row-major storage (gathers and scatters), the i sums are SIMD reductions, and
+   the scatters to j are free of conflicts because a neighbour appears once in i's list.
+   With the virial (EVFLAG) the loop runs serially: those steps are rare.
 ------------------------------------------------------------------------- */
+
+template <class T> static inline T *rows(T **a)
+{
+  return a ? a[0] : nullptr;
+}
 
 template <int EVFLAG, int STRESS, int HEAT, int NEWTON, int ASTRESS>
 void PairTriboSPH::eval(int ifrom, int ito, const Accum &acc)
 {
-  double **x = atom->x;
-  double **v = atom->v;
-  double **f = acc.f;
-  double *drho = acc.drho;
-  double *dedt = acc.dedt;
-  double **lgrad = acc.lgrad;
+  const double *const x = rows(atom->x);
+  const double *const v = rows(atom->v);
+  const double *const pr = rows(prep);
+  const double *const ap = rows(aprep);
+  double *const f = rows(acc.f);
+  double *const drho = acc.drho;
+  double *const dedt = acc.dedt;
+  double *const lgrad = rows(acc.lgrad);
   const int nlocal = atom->nlocal;
   const double kcutsq = kcut * kcut;
+  const double va = visc_a, vb = visc_b, ve = eps;
 
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
@@ -469,120 +485,160 @@ void PairTriboSPH::eval(int ifrom, int ito, const Accum &acc)
 
   for (int ii = ifrom; ii < ito; ii++) {
     const int i = ilist[ii];
-    const double *pi = prep[i];
-    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
-    const double vxi = v[i][0], vyi = v[i][1], vzi = v[i][2];
-    const double hi = pi[PH], ci = pi[PC], mi = pi[PM], rhoi = pi[PRHO];
+    const double *pi = pr + (bigint) NPREP * i;
+    const double xi = x[3 * i], yi = x[3 * i + 1], zi = x[3 * i + 2];
+    const double vxi = v[3 * i], vyi = v[3 * i + 1], vzi = v[3 * i + 2];
+    const double hi = pi[PH], ci = pi[PC], mi = pi[PM], rhoi = pi[PRHO], voli = pi[PVOL];
+    const double a0i = pi[PA0], a1i = pi[PA0 + 1], a2i = pi[PA0 + 2], a3i = pi[PA0 + 3],
+                 a4i = pi[PA0 + 4], a5i = pi[PA0 + 5];
+    const double ki = HEAT ? pi[PK] : 0.0, ti = HEAT ? pi[PT] : 0.0;
     double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, dei = 0.0;
-    double li[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    // L_i and the virial as scalars: SIMD reductions over arrays do not vectorise here
+    double l0 = 0.0, l1 = 0.0, l2 = 0.0, l3 = 0.0, l4 = 0.0, l5 = 0.0, l6 = 0.0, l7 = 0.0,
+           l8 = 0.0;
+    double v0 = 0.0, v1 = 0.0, v2 = 0.0, v3 = 0.0, v4 = 0.0, v5 = 0.0;
 
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
+#pragma omp simd if(simd : EVFLAG == 0) \
+    reduction(+ : fxi, fyi, fzi, drhoi, dei, l0, l1, l2, l3, l4, l5, l6, l7, l8, v0, v1, v2, v3, v4, v5)
     for (int jj = 0; jj < jnum; jj++) {
+      // scalars only: a local array in the body would become a per-lane array in memory;
+      // int offsets, which gathers take (they overflow only past 1.6e8 atoms per rank)
       const int j = jlist[jj] & NEIGHMASK;
-      const double *pj = prep[j];
-      const double dx[3] = {xi - x[j][0], yi - x[j][1], zi - x[j][2]};
-      const double rsq = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
-      const double hij = 0.5 * (hi + pj[PH]);
+      const int jp = NPREP * j;
+      const double dx = xi - x[3 * j], dy = yi - x[3 * j + 1], dz = zi - x[3 * j + 2];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      const double hij = 0.5 * (hi + pr[jp + PH]);
       if (rsq >= kcutsq * hij * hij) continue;
 
       const double fk = kernel_f_inv(rsq, 1.0 / hij);    // grad_i W_ij = fk * dx
-      const double dv[3] = {vxi - v[j][0], vyi - v[j][1], vzi - v[j][2]};
-      const double vdotr = dv[0] * dx[0] + dv[1] * dx[1] + dv[2] * dx[2];
-      const double mj = pj[PM], rhoj = pj[PRHO];
+      const double dvx = vxi - v[3 * j], dvy = vyi - v[3 * j + 1], dvz = vzi - v[3 * j + 2];
+      const double vdotr = dvx * dx + dvy * dy + dvz * dz;
+      const double mj = pr[jp + PM], rhoj = pr[jp + PRHO];
       const double piij =
-          monaghan_pi(vdotr, rsq, hij, 0.5 * (ci + pj[PC]), 0.5 * (rhoi + rhoj), visc_a, visc_b, eps);
+          monaghan_pi(vdotr, rsq, hij, 0.5 * (ci + pr[jp + PC]), 0.5 * (rhoi + rhoj), va, vb, ve);
 
       // T_ij . grad_i W with T_ij = A_i + A_j - Pi_ij I
-      double asum[6];
-      for (int k = 0; k < 6; k++) asum[k] = pi[PA0 + k] + pj[PA0 + k];
-      asum[0] -= piij;
-      asum[1] -= piij;
-      asum[2] -= piij;
+      double sxx = a0i + pr[jp + PA0] - piij, syy = a1i + pr[jp + PA0 + 1] - piij,
+             szz = a2i + pr[jp + PA0 + 2] - piij, sxy = a3i + pr[jp + PA0 + 3], sxz = a4i + pr[jp + PA0 + 4],
+             syz = a5i + pr[jp + PA0 + 5];
       if (ASTRESS) {
         // (R_i + R_j) f^4, f = W(r) / W(mean spacing): strongest between close pairs
-        const double *ai = aprep[i], *aj = aprep[j];
-        const double fw = kernel_w(std::sqrt(rsq), hij) / kernel_w(0.5 * (ai[ADP] + aj[ADP]), hij);
+        const int ia = NAPREP * i, ja = NAPREP * j;
+        const double fw = kernel_w(std::sqrt(rsq), hij) / kernel_w(0.5 * (ap[ia + ADP] + ap[ja + ADP]), hij);
         const double f4 = (fw * fw) * (fw * fw);
-        for (int k = 0; k < 6; k++) asum[k] += f4 * (ai[AR0 + k] + aj[AR0 + k]);
+        sxx += f4 * (ap[ia + AR0] + ap[ja + AR0]);
+        syy += f4 * (ap[ia + AR0 + 1] + ap[ja + AR0 + 1]);
+        szz += f4 * (ap[ia + AR0 + 2] + ap[ja + AR0 + 2]);
+        sxy += f4 * (ap[ia + AR0 + 3] + ap[ja + AR0 + 3]);
+        sxz += f4 * (ap[ia + AR0 + 4] + ap[ja + AR0 + 4]);
+        syz += f4 * (ap[ia + AR0 + 5] + ap[ja + AR0 + 5]);
       }
-      double tg[3];
-      sym_times(asum, dx, tg);
-      tg[0] *= fk;
-      tg[1] *= fk;
-      tg[2] *= fk;
+      const double tgx = fk * (sxx * dx + sxy * dy + sxz * dz);
+      const double tgy = fk * (sxy * dx + syy * dy + syz * dz);
+      const double tgz = fk * (sxz * dx + syz * dy + szz * dz);
 
       const double mm = mi * mj;
-      const double fx = mm * tg[0], fy = mm * tg[1], fz = mm * tg[2];
+      const double fx = mm * tgx, fy = mm * tgy, fz = mm * tgz;
       fxi += fx;
       fyi += fy;
       fzi += fz;
 
       const double frho = fk * vdotr;
-      const double work = -0.5 * (dv[0] * tg[0] + dv[1] * tg[1] + dv[2] * tg[2]);
+      const double work = -0.5 * (dvx * tgx + dvy * tgy + dvz * tgz);
       drhoi += mj * frho;
       dei += mj * work;
 
       double dej = mi * work;
       if (HEAT) {
-        const double q = conduction_rate(pair_conductivity(pi[PK], pj[PK]), pi[PT] - pj[PT], fk,
-                                         rsq, hij, rhoi, rhoj, eps);
+        const double q = conduction_rate(pair_conductivity(ki, pr[jp + PK]), ti - pr[jp + PT], fk, rsq,
+                                         hij, rhoi, rhoj, ve);
         dei += mj * q;
         dej -= mi * q;
       }
 
-      double outer[9];
+      // L_i -= V_j (v_i - v_j) (x) grad_i W, and the same with V_i for j
+      const double gx = fk * dx, gy = fk * dy, gz = fk * dz;
       if (STRESS) {
-        for (int a = 0; a < 3; a++)
-          for (int b = 0; b < 3; b++) outer[3 * a + b] = fk * dv[a] * dx[b];
-        const double vj = pj[PVOL];
-        for (int k = 0; k < 9; k++) li[k] -= vj * outer[k];
+        const double volj = pr[jp + PVOL];
+        const double wx = volj * dvx, wy = volj * dvy, wz = volj * dvz;
+        l0 -= wx * gx;
+        l1 -= wx * gy;
+        l2 -= wx * gz;
+        l3 -= wy * gx;
+        l4 -= wy * gy;
+        l5 -= wy * gz;
+        l6 -= wz * gx;
+        l7 -= wz * gy;
+        l8 -= wz * gz;
       }
 
       if (NEWTON || j < nlocal) {
-        f[j][0] -= fx;
-        f[j][1] -= fy;
-        f[j][2] -= fz;
+        f[3 * j] -= fx;
+        f[3 * j + 1] -= fy;
+        f[3 * j + 2] -= fz;
         drho[j] += mi * frho;
         dedt[j] += dej;
         if (STRESS) {
-          const double vi = pi[PVOL];
-          double *lj = lgrad[j];
-          for (int k = 0; k < 9; k++) lj[k] -= vi * outer[k];
+          const double wx = voli * dvx, wy = voli * dvy, wz = voli * dvz;
+          double *lj = lgrad + 9 * j;
+          lj[0] -= wx * gx;
+          lj[1] -= wx * gy;
+          lj[2] -= wx * gz;
+          lj[3] -= wy * gx;
+          lj[4] -= wy * gy;
+          lj[5] -= wy * gz;
+          lj[6] -= wz * gx;
+          lj[7] -= wz * gy;
+          lj[8] -= wz * gz;
         }
       }
 
-      if (EVFLAG) tally_virial(i, j, nlocal, NEWTON, fx, fy, fz, dx, acc);
+      if (EVFLAG) {
+        const double vp[6] = {dx * fx, dy * fy, dz * fz, dx * fy, dx * fz, dy * fz};
+        const double w = tally_virial(i, j, nlocal, NEWTON, vp, acc);
+        v0 += w * vp[0];
+        v1 += w * vp[1];
+        v2 += w * vp[2];
+        v3 += w * vp[3];
+        v4 += w * vp[4];
+        v5 += w * vp[5];
+      }
     }
 
-    f[i][0] += fxi;
-    f[i][1] += fyi;
-    f[i][2] += fzi;
+    f[3 * i] += fxi;
+    f[3 * i + 1] += fyi;
+    f[3 * i + 2] += fzi;
     drho[i] += drhoi;
     dedt[i] += dei;
-    if (STRESS)
-      for (int k = 0; k < 9; k++) lgrad[i][k] += li[k];
+    if (STRESS) {
+      const double li[9] = {l0, l1, l2, l3, l4, l5, l6, l7, l8};
+      for (int k = 0; k < 9; k++) lgrad[9 * i + k] += li[k];
+    }
+    if (EVFLAG) {
+      const double vir[6] = {v0, v1, v2, v3, v4, v5};
+      for (int k = 0; k < 6; k++) acc.virial[k] += vir[k];
+    }
   }
 }
 
 /* ----------------------------------------------------------------------
-   virial of a pair force, as Pair::ev_tally_xyz does, into the accumulators given
+   virial vp of a pair, as Pair::ev_tally_xyz does: the per-atom part into the
+   accumulators given; returns the weight of the global part (called from a serial loop)
 ------------------------------------------------------------------------- */
 
-void PairTriboSPH::tally_virial(int i, int j, int nlocal, int newton, double fx, double fy,
-                                double fz, const double *dx, const Accum &acc)
+double PairTriboSPH::tally_virial(int i, int j, int nlocal, int newton, const double *vp,
+                                  const Accum &acc)
 {
-  const double v[6] = {dx[0] * fx, dx[1] * fy, dx[2] * fz, dx[0] * fy, dx[0] * fz, dx[1] * fz};
-  if (vflag_global) {
-    const double w = newton ? 1.0 : 0.5 * ((i < nlocal) + (j < nlocal));
-    for (int k = 0; k < 6; k++) acc.virial[k] += w * v[k];
-  }
   if (vflag_atom) {
     if (newton || i < nlocal)
-      for (int k = 0; k < 6; k++) acc.vatom[i][k] += 0.5 * v[k];
+      for (int k = 0; k < 6; k++) acc.vatom[i][k] += 0.5 * vp[k];
     if (newton || j < nlocal)
-      for (int k = 0; k < 6; k++) acc.vatom[j][k] += 0.5 * v[k];
+      for (int k = 0; k < 6; k++) acc.vatom[j][k] += 0.5 * vp[k];
   }
+  if (!vflag_global) return 0.0;
+  return newton ? 1.0 : 0.5 * ((i < nlocal) + (j < nlocal));
 }
 
 /* ---------------------------------------------------------------------- */

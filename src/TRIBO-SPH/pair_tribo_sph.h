@@ -108,7 +108,7 @@ class PairTriboSPH : public Pair {
   template <int KEY> static void eval_key(PairTriboSPH *, int, int, const Accum &);
   template <int... KEYS>
   void eval_dispatch(std::integer_sequence<int, KEYS...>, int, int, int, const Accum &);
-  void tally_virial(int, int, int, int, double, double, double, const double *, const Accum &);
+  double tally_virial(int, int, int, int, const double *, const Accum &);
 };
 
 }    // namespace LAMMPS_NS

@@ -83,14 +83,6 @@ inline void jaumann_rate(const double *s, const double *l, double shear, double 
   ds[5] = 2.0 * shear * dyz + w12 * (szz - syy) - w01 * sxz - w02 * sxy;
 }
 
-// y = M x for a symmetric tensor M (6 values)
-inline void sym_times(const double *m, const double *x, double *y)
-{
-  y[0] = m[0] * x[0] + m[3] * x[1] + m[4] * x[2];
-  y[1] = m[3] * x[0] + m[1] * x[1] + m[5] * x[2];
-  y[2] = m[4] * x[0] + m[5] * x[1] + m[2] * x[2];
-}
-
 // Artificial stress against the tensile instability (Monaghan 2000; Gray, Monaghan & Swift
 // 2001): R = -eps * (the positive principal part of A), A = sigma/rho^2, both 6 values.
 // Compressive principal directions get nothing, so a solid in compression is unchanged.
