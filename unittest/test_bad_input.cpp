@@ -115,6 +115,8 @@ TEST_F(BadInput, ThermalTables)
   table("bad7.thermal", "# DATE: 2026-12-12 UNITS: si\n300 80 450\n400 -70 490\n");
   EXPECT_LMP_ERROR(cmd("fix heat all tribo/heat bad7.thermal"), "must be > 0");
   EXPECT_LMP_ERROR(cmd("fix heat all tribo/heat Fe.thermal lookup cubic"), "lookup must be 'linear' or 'nearest'");
+  EXPECT_LMP_ERROR(cmd("fix heat all tribo/heat Fe.thermal courant 0"), "Fix tribo/heat courant must be in \\(0,1\\], got 0");
+  EXPECT_LMP_ERROR(cmd("fix heat all tribo/heat Fe.thermal courant"), "fix tribo/heat courant");
   EXPECT_LMP_ERROR(cmd("fix heat all tribo/heat Fe.thermal hold nogroup 300"), "group nogroup does not exist");
   EXPECT_LMP_ERROR(cmd("fix heat all tribo/heat Fe.thermal hold all -3"), "temperature must be > 0");
   EXPECT_LMP_ERROR(cmd("fix heat all tribo/heat Fe.thermal extra"), "Unknown fix tribo/heat keyword 'extra'");

@@ -7,6 +7,7 @@
 #include "domain.h"
 #include "fix.h"
 #include "modify.h"
+#include "update.h"
 
 #include <cmath>
 #include <cstdio>
@@ -122,6 +123,37 @@ TEST_F(HeatTest, ProfileErrorFallsWithResolution)
     std::remove("constant.thermal");
   }
   EXPECT_LT(errs[1], 0.7 * errs[0]);
+}
+
+// The explicit conduction limit courant h^2 rho C_p / kappa (courant 0.1) is fix tribo/sph's
+// CFL estimate when the particles are frozen; at twice it the bar runs away, and the same
+// run with adapt yes stays within the initial temperatures.
+TEST_F(HeatTest, ConductionLimitsTheTimeStep)
+{
+  write_constant_table("constant.thermal");
+  const double h = 1.2 * 0.855, alpha = KAPPA * 1e3 / (RHO0 * CP);
+  const double limit = 0.1 * h * h / alpha;
+  bar(40, 0.855, RHO0, "constant.thermal");
+  cmds({"run 0 post no"});
+  EXPECT_NEAR(lmp->modify->get_fix_by_id("sph")->compute_vector(1), limit, 1e-12 * limit);
+  cmds({fmt::format("timestep {:.17g}", 2.0 * limit)});
+  EXPECT_LMP_ERROR(cmd("run 300 post no"), "Fix tribo/heat: temperature .* is outside the thermal table");
+
+  close();
+  open();
+  bar(40, 0.855, RHO0, "constant.thermal");
+  cmds({"unfix sph", "fix sph frozen tribo/sph adapt yes", fmt::format("timestep {:.17g}", 2.0 * limit),
+        "run 300 post no"});
+  EXPECT_NEAR(lmp->update->dt, limit, 1e-12 * limit);
+  const double tmin = -max_atoms([&](int i) { return -lmp->atom->temperature[i]; });
+  const double tmax = max_atoms([&](int i) { return lmp->atom->temperature[i]; });
+  if (lmp->comm->me == 0) {
+    std::printf("[ measured ] conduction limit %.4g us; T after 300 adaptive steps in [%.2f, %.2f] K\n",
+                limit, tmin, tmax);
+    std::remove("constant.thermal");
+  }
+  EXPECT_GE(tmin, 300.0);
+  EXPECT_LE(tmax, 400.0);
 }
 
 TEST_F(HeatTest, ContactTemperatureFromEffusivities)

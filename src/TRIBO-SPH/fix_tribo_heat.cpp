@@ -14,6 +14,7 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "fix_tribo_sph.h"
 #include "force.h"
 #include "group.h"
 #include "modify.h"
@@ -31,8 +32,9 @@ using namespace FixConst;
 /* ---------------------------------------------------------------------- */
 
 FixTriboHeat::FixTriboHeat(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), dtv(0.0), have_prev(0), pending_store(0), idtemp0(-1), own_state(0), held_heat(0.0),
-    held_rate_prev(0.0), pair(nullptr), iface(nullptr)
+    Fix(lmp, narg, arg), courant(0.1), dtv(0.0), have_prev(0), pending_store(0), idtemp0(-1),
+    own_state(0), held_heat(0.0), held_rate_prev(0.0), pair(nullptr), iface(nullptr),
+    fix_sph(nullptr)
 {
   if (narg < 4) utils::missing_cmd_args(FLERR, "fix tribo/heat", error);
   if (!modify->get_fix_by_style("^tribo/heat$").empty())
@@ -52,6 +54,12 @@ FixTriboHeat::FixTriboHeat(LAMMPS *lmp, int narg, char **arg) :
       else
         error->all(FLERR, "Fix tribo/heat lookup must be 'linear' or 'nearest', got '{}'",
                    arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "courant") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix tribo/heat courant", error);
+      courant = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (courant <= 0.0 || courant > 1.0)
+        error->all(FLERR, "Fix tribo/heat courant must be in (0,1], got {}", courant);
       iarg += 2;
     } else if (strcmp(arg[iarg], "hold") == 0) {
       if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix tribo/heat hold", error);
@@ -117,8 +125,9 @@ void FixTriboHeat::init()
   if (!pair) error->all(FLERR, "Fix tribo/heat needs pair style tribo/sph (alone or in a hybrid)");
   // friction heat and contact conduction, if the scene has interface springs
   iface = dynamic_cast<PairTriboInterface *>(force->pair_match("^tribo/interface$", 0, 0));
-  if (modify->get_fix_by_style("^tribo/sph$").empty())
-    error->all(FLERR, "Fix tribo/heat needs fix tribo/sph");
+  auto sphfixes = modify->get_fix_by_style("^tribo/sph$");
+  if (sphfixes.empty()) error->all(FLERR, "Fix tribo/heat needs fix tribo/sph");
+  fix_sph = dynamic_cast<FixTriboSPH *>(sphfixes[0]);
   for (auto &h : holds) {
     const int ig = group->find(h.group);
     if (ig < 0) error->all(FLERR, "Fix tribo/heat hold: group {} no longer exists", h.group);
@@ -150,6 +159,14 @@ void FixTriboHeat::setup(int /*vflag*/)
     if (th > 0.0) temp[i] = th;
   }
   check_state();
+  const double dtheat = dt_estimate();
+  if (comm->me == 0 && dtheat < 1.0e300) {
+    utils::logmesg(lmp, "Fix tribo/heat: conduction limit of the time step {:.6g} (courant {}), "
+                        "time step {:.6g}\n", dtheat, courant, update->dt);
+    if (update->dt > dtheat)
+      error->warning(FLERR, "Fix tribo/heat: time step {:.6g} exceeds the conduction limit {:.6g}",
+                     update->dt, dtheat);
+  }
   // as in fix tribo/sph: a new run stores its setup rates now and again at its first step
   if (!have_prev) {
     store_rates();
@@ -275,6 +292,36 @@ void FixTriboHeat::check_state()
 void FixTriboHeat::reset_dt()
 {
   dtv = update->dt;
+}
+
+/* ----------------------------------------------------------------------
+   explicit conduction: dt < about 0.13 h^2 rho C_p / kappa on the reference lattice
+   (measured, bench/performance-notes.md); courant (0.1) times h^2 rho C_p / kappa
+------------------------------------------------------------------------- */
+
+double FixTriboHeat::dt_estimate_local() const
+{
+  double dtmin = 1.0e300;
+  if (!pair || !fix_sph || !pair->conduction_on()) return dtmin;
+  const double *temp = atom->temperature;
+  const double *rho = fix_sph->density();
+  const int *type = atom->type;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(atom->mask[i] & groupbit) || !pair->has_material(type[i])) continue;
+    const double kappa = table.conductivity(temp[i]);
+    if (kappa <= 0.0) continue;
+    const double h = pair->smoothing_length_of(i);
+    dtmin = MIN(dtmin, courant * h * h * rho[i] * table.heat_capacity(temp[i]) / kappa);
+  }
+  return dtmin;
+}
+
+double FixTriboHeat::dt_estimate() const
+{
+  const double mine = dt_estimate_local();
+  double all;
+  MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_MIN, world);
+  return all;
 }
 
 /* ----------------------------------------------------------------------

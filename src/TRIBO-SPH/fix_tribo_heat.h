@@ -21,6 +21,7 @@ namespace LAMMPS_NS {
 
 class PairTriboSPH;
 class PairTriboInterface;
+class FixTriboSPH;
 
 class FixTriboHeat : public Fix {
  public:
@@ -39,10 +40,15 @@ class FixTriboHeat : public Fix {
   void *extract(const char *, int &) override;
 
   double conductivity(double temp) const { return table.conductivity(temp); }
+  // explicit conduction limit courant * h^2 rho C_p / kappa (min over the group; 1e300 when
+  // conduction is off), part of fix tribo/sph's CFL estimate
+  double dt_estimate_local() const;
+  double dt_estimate() const;
   const TriboThermalTable &thermal_table() const { return table; }
 
  protected:
   TriboThermalTable table;
+  double courant;    // safety factor of the conduction limit
   double dtv;
   int have_prev;
   int pending_store;
@@ -61,6 +67,7 @@ class FixTriboHeat : public Fix {
 
   PairTriboSPH *pair;
   PairTriboInterface *iface;
+  FixTriboSPH *fix_sph;
 
   double held_temperature(int i) const;
   double heating(int i) const;

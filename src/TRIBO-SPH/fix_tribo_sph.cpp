@@ -14,6 +14,7 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "fix_tribo_heat.h"
 #include "force.h"
 #include "group.h"
 #include "modify.h"
@@ -38,7 +39,7 @@ static constexpr char RATE_PROPS[] = "d_tribo_drho_prev d_tribo_de_prev d2_tribo
 
 FixTriboSPH::FixTriboSPH(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), courant(0.15), adapt(0), have_prev(0), pending_store(0), irho(-1), ie(-1), is(-1), idrho0(-1),
-    ide0(-1), ids0(-1), if0(-1), pair(nullptr)
+    ide0(-1), ids0(-1), if0(-1), pair(nullptr), fix_heat(nullptr)
 {
   if (!modify->get_fix_by_style("^tribo/sph$").empty())
     error->all(FLERR, "Fix tribo/sph may be defined only once (fix {} exists); one fix "
@@ -137,6 +138,8 @@ void FixTriboSPH::init()
   find_state();
   pair = dynamic_cast<PairTriboSPH *>(force->pair_match("^tribo/sph", 0, 0));
   if (!pair) error->all(FLERR, "Fix tribo/sph needs pair style tribo/sph (alone or in a hybrid)");
+  auto heatfixes = modify->get_fix_by_style("^tribo/heat$");
+  fix_heat = heatfixes.empty() ? nullptr : dynamic_cast<FixTriboHeat *>(heatfixes[0]);
   dtv = update->dt;
 
   // atoms that were never given a density start at the reference density of their type
@@ -322,7 +325,8 @@ void FixTriboSPH::check_state()
 }
 
 /* ----------------------------------------------------------------------
-   courant * min h / (c + |v|) over the local atoms of the group
+   courant * min h / (c + |v|) over the local atoms of the group, and fix tribo/heat's
+   conduction limit where conduction is on
 ------------------------------------------------------------------------- */
 
 double FixTriboSPH::cfl_estimate_local()
@@ -338,6 +342,7 @@ double FixTriboSPH::cfl_estimate_local()
     const double c = pair->sound_speed_of(type[i], rho[i]);
     dtmin = MIN(dtmin, courant * pair->smoothing_length_of(i) / (c + vmag));
   }
+  if (fix_heat) dtmin = MIN(dtmin, fix_heat->dt_estimate_local());
   return dtmin;
 }
 

@@ -49,6 +49,7 @@ class PairTriboSPH : public Pair {
   double *energy_rate() const { return dedt; }
   double **stress_rate() const { return dsdt; }
   bool stress_on() const { return stress_flag != 0; }
+  bool conduction_on() const { return heat_on != 0; }
 
   // material of an atom's type, for the fixes' CFL estimate and state checks
   double sound_speed_of(int type, double rho) const;
