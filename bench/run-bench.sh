@@ -5,11 +5,14 @@
 # median of the rounds and the ratios go to doc/performance.md.
 # Then scaling: blocks of about 1e4, 1e5 and 1e6 particles (time per particle-step and memory
 # per particle, tribo/sph against smd/ulsph), and the reference block on 1 and 2 MPI ranks and
-# on 1 rank x 2 OpenMP threads; then the knob study (bench/knobs).  bench/performance-notes.md
+# on 1 rank x 2 OpenMP threads; then the knob studies (bench/knobs: heat and wave, and the
+# paper's scene).  bench/performance-notes.md
 # (hand-written) is appended.
 #   bench/run-bench.sh [rounds (3)] [steps per run (50)]
 #   BENCH_SCALING=0 BENCH_KNOBS=0 bench/run-bench.sh ...   side by side only
-#   BENCH_SIDE=0 BENCH_SCALING=0 bench/run-bench.sh          append the knob study only
+#   BENCH_SIDE=0 BENCH_SCALING=0 bench/run-bench.sh          append the knob studies only
+#   BENCH_SCENE=0 bench/run-bench.sh ...  without the knob study on the paper's scene (14 min)
+#   BENCH_SCENE_DIR=DIR bench/run-bench.sh ...  scene runs in DIR (complete ones are kept)
 #   BENCH_SIZES="26 82" bench/run-bench.sh ...  other block sizes (nx = ny sites; nz = 15)
 set -euo pipefail
 top=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -24,8 +27,9 @@ declare -A runs=(
   [tribo-bare]="in.tribo -var stress none -var cond no"
   [smd-ulsph]="in.ulsph"
   [sph-taitwater-heat]="in.taitwater"
+  [rheo-thermal]="in.rheo"
 )
-order=(tribo-stress-cond smd-ulsph tribo-stress sph-taitwater-heat tribo-cond tribo-bare)
+order=(tribo-stress-cond smd-ulsph tribo-stress sph-taitwater-heat tribo-cond rheo-thermal tribo-bare)
 # BENCH_SIDE=0 keeps the file and appends the other parts to it
 if [ "${BENCH_SIDE:-1}" = 1 ]; then
   declare -A speeds neighs
@@ -34,7 +38,9 @@ if [ "${BENCH_SIDE:-1}" = 1 ]; then
       # shellcheck disable=SC2086
       out=$("$LMP" -in ${runs[$name]} -var nsteps "$nsteps" -log none -echo none 2>&1)
       s=$(grep -oE '[0-9.]+ katom-step/s' <<<"$out" | cut -d' ' -f1)
-      n=$(grep -oE 'Ave neighs/atom = [0-9.]+' <<<"$out" | awk '{print $4}')
+      # half-list neighbours per atom from the "Neighs:" line (RHEO's "Ave neighs/atom"
+      # counts its full list)
+      n=$(awk '/^Neighs:/ {printf "%.1f", $2 / 25215; exit}' <<<"$out")
       [ -n "$s" ] || { echo "run-bench: $name failed:"; tail -5 <<<"$out"; exit 1; }
       speeds[$name]="${speeds[$name]:-} $s"
       neighs[$name]=$n
@@ -65,8 +71,17 @@ if [ "${BENCH_SIDE:-1}" = 1 ]; then
     echo "pressure only.  smd-ulsph: MACHDYN, \`*DENSITY_CONTINUITY *VELOCITY_GRADIENT\`, linear EOS and"
     echo "strength, newton off (its only correct mode).  sph-taitwater-heat: SPH package, Tait EOS with"
     echo "energy diffusion (it models less: no stress, no temperature).  Kernel supports chosen for about"
-    echo "the same neighbour count (3h = 3.6 a for tribo/sph; 3.6 a for the others)."
+    echo "the same neighbour count (3h = 3.6 a for tribo/sph; 3.6 a for the others).  rheo-thermal:"
+    echo "RHEO, as comparable as it allows: a fluid (no stress tensor for solids in RHEO) with iron's"
+    echo "density and sound speed, linear pressure, constant and artificial viscosity and thermal"
+    echo "conduction (fix rheo/thermal); quintic kernel of support 3.6 a; it also builds a full list."
+    echo
+    echo "![speed side by side](performance-speed.png)"
   } > "$top/doc/performance.md"
+  for name in "${order[@]}"; do
+    printf '%s %s\n' "$name" "$(median "${speeds[$name]}")"
+  done > "$top/doc/performance-speed.dat"
+  /usr/bin/python3 "$top/bench/plot-speed.py" "$top/doc/performance-speed.dat" "$top/doc/performance-speed.png"
 fi
 
 # one run: prints "katom-step/s bytes-per-particle" (memory: LAMMPS's per-rank average times
@@ -142,6 +157,26 @@ if [ "${BENCH_KNOBS:-1}" = 1 ]; then
     echo "![error against cost](performance-knobs.png)"
   } >> "$top/doc/performance.md"
   rm -rf "$knobs"
+fi
+if [ "${BENCH_SCENE:-1}" = 1 ]; then
+  # a run already complete in BENCH_SCENE_DIR is kept (run-scene-knobs.sh)
+  scene=${BENCH_SCENE_DIR:-$(mktemp -d)}
+  "$top/bench/knobs/run-scene-knobs.sh" "$scene"
+  {
+    echo
+    echo "## Speed against error on the paper's scene (bench/knobs/run-scene-knobs.sh)"
+    echo
+    echo "examples/friction-iron, Case 2 at 50 m/s, the first 5 um of the slide, 2 MPI ranks; each"
+    echo "row against the finest setting (kernel cutoff 4h, dt 15 ps): the mean of mu from 1 a_CG on,"
+    echo "the rms difference of mu(x) along the slide, and the rise of the L4 temperature; cost ="
+    echo "LAMMPS's loop time over that of the main job's settings (cutoff 3h, h fixed, dt 50 ps).  The particle spacing is"
+    echo "the paper's coarse-grained a_CG and is not a knob here (the interface springs are per"
+    echo "particle pair)."
+    echo
+    cat "$scene/scene-knobs.md"
+    echo
+    echo "![scene knobs](performance-scene-knobs.png)"
+  } >> "$top/doc/performance.md"
 fi
 if [ -f "$top/bench/performance-notes.md" ]; then
   { echo; cat "$top/bench/performance-notes.md"; } >> "$top/doc/performance.md"

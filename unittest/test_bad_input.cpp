@@ -86,6 +86,16 @@ TEST_F(BadInput, PairNeedsGhostVelocities)
   EXPECT_LMP_ERROR(cmd("run 0"), "use 'comm_modify vel yes'");
 }
 
+TEST_F(BadInput, PairNeeds3d)
+{
+  cmds({"units micro", "dimension 2", "atom_style atomic", "lattice sq 0.855",
+        "region box block 0 4 0 4 -0.5 0.5", "create_box 1 box", "create_atoms 1 box", "mass * 5.0",
+        "comm_modify vel yes"});
+  good_pair();
+  cmd("fix sph all tribo/sph");
+  EXPECT_LMP_ERROR(cmd("run 0"), "Pair style tribo/sph needs a 3d simulation");
+}
+
 TEST_F(BadInput, FixNeedsPair)
 {
   box();
@@ -137,7 +147,7 @@ TEST_F(BadInput, TemperatureOutsideTheTable)
   box();
   good_pair();
   cmds({"fix sph all tribo/sph", "fix heat all tribo/heat Fe.thermal"});
-  EXPECT_LMP_ERROR(cmd("run 0"), "temperature 0 of atom 1 at step 0 is outside the thermal table \\(100 to 1000\\)");
+  EXPECT_LMP_ERROR(cmd("run 0"), "temperature 0 of atom 1 at step 0 is outside the thermal table \\(100 to 1184\\)");
   cmds({"set group all temperature 300", "set atom 7 temperature 1200"});
   EXPECT_LMP_ERROR(cmd("run 0"), "temperature 1200 of atom 7");
 }

@@ -7,7 +7,7 @@ of examples/friction-iron/in.friction-iron.  usage: test_hard_cases.py <lmp> <pl
   error when it runs away (no hang, no crash, no silent garbage); with adapt yes fix tribo/sph
   sets a stable time step and the slide completes;
 - V = 200 m/s;
-- a hot slider (990 K) on a cold substrate (110 K): heat flows across the interface, the
+- a hot slider (1110 K, 1000 K hotter) on a cold substrate (110 K): heat flows across the interface, the
   temperatures stay inside the thermal table;
 - the slider pulled off the substrate: the interface forces vanish, mu stays finite;
 - the contact across a sub-domain boundary from the first step: 2 ranks give the 1-rank
@@ -67,17 +67,17 @@ with tempfile.TemporaryDirectory() as tmp:
           rc == 0 and mu is not None and abs(mu[-1, 1] - 0.855) < 0.02
           and bool(np.all(np.isfinite(mu[:, 2:]))), f"exit {rc}")
 
-    # a slider 880 K hotter than the substrate (the table spans 100-1000 K)
-    rc, log, mu, T = scene(os.path.join(tmp, "hot"), tslider=990, tsubstrate=110, length=0.3,
+    # a slider 1000 K hotter than the substrate (the table spans 100-1184 K)
+    rc, log, mu, T = scene(os.path.join(tmp, "hot"), tslider=1110, tsubstrate=110, length=0.3,
                            dt=5e-5)
     ok = rc == 0 and T is not None and len(T) > 1
     check("hot slider: completes", ok, f"exit {rc}")
     if ok:
         L3, L4 = T[:, 4], T[:, 5]
         check("hot slider: L4 cools and L3 warms across the interface",
-              L4[-1] < 990 - 1 and L3[-1] > 110 + 1, f"L4 {L4[-1]:.2f} K, L3 {L3[-1]:.2f} K")
-        check("hot slider: all temperatures inside 110-990 K",
-              bool(np.all((T[:, 2:] >= 110 - 1e-6) & (T[:, 2:] <= 990 + 1e-6))))
+              L4[-1] < 1110 - 1 and L3[-1] > 110 + 1, f"L4 {L4[-1]:.2f} K, L3 {L3[-1]:.2f} K")
+        check("hot slider: all temperatures inside 110-1110 K",
+              bool(np.all((T[:, 2:] >= 110 - 1e-6) & (T[:, 2:] <= 1110 + 1e-6))))
 
     # the slider pulled off: 100 MPa upwards on its top layer
     rc, log, mu, _ = scene(os.path.join(tmp, "liftoff"), pressure=-1e5, length=0.855,

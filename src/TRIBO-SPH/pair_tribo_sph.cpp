@@ -10,6 +10,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "fix_tribo_heat.h"
 #include "fix_tribo_sph.h"
@@ -237,6 +238,9 @@ void PairTriboSPH::init_style()
   fix_heat = heatfixes.empty() ? nullptr : dynamic_cast<FixTriboHeat *>(heatfixes[0]);
   heat_on = (conduction_flag && fix_heat) ? 1 : 0;
 
+  if (domain->dimension != 3)
+    error->all(FLERR, "Pair style tribo/sph needs a 3d simulation: its kernel and smoothing "
+                      "length are the 3d forms");
   if (!comm->ghost_velocity)
     error->all(FLERR, "Pair style tribo/sph needs the velocities of ghost atoms: use "
                       "'comm_modify vel yes'");
