@@ -504,7 +504,7 @@ void PairTriboSPH::eval(int ifrom, int ito, const Accum &acc)
 
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
-#pragma omp simd if(simd : EVFLAG == 0) \
+#pragma omp simd if(simd : EVFLAG == 0 && TRIBO_SPH_SIMD) \
     reduction(+ : fxi, fyi, fzi, drhoi, dei, l0, l1, l2, l3, l4, l5, l6, l7, l8, v0, v1, v2, v3, v4, v5)
     for (int jj = 0; jj < jnum; jj++) {
       // scalars only: a local array in the body would become a per-lane array in memory;

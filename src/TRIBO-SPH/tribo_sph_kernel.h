@@ -6,7 +6,9 @@
 // The kernel of Le Van Sang et al. (paper below eq. 3): a normalised, 4th-order Gaussian-type
 // kernel in 3-D,  W(r,h) = (5/2 - q^2) exp(-q^2) / (pi^{3/2} h^3),  q = r/h.
 // Stateless and inline so that tests can check it alone and the pair loop pays no call.
-// The exponential is exp_neg below, not std::exp, so that the pair loop runs on SIMD lanes.
+// With AVX-512 the pair loop runs on SIMD lanes (TRIBO_SPH_SIMD) and the kernel's
+// exponential is exp_neg below, which vectorises; elsewhere the loop is scalar, where the
+// C library's exp is faster (measured: bench/performance-notes.md).
 
 #ifndef LMP_TRIBO_SPH_KERNEL_H
 #define LMP_TRIBO_SPH_KERNEL_H
@@ -14,6 +16,14 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+
+#ifndef TRIBO_SPH_SIMD
+#if defined(__AVX512F__)
+#define TRIBO_SPH_SIMD 1
+#else
+#define TRIBO_SPH_SIMD 0
+#endif
+#endif
 
 namespace TriboSPH {
 
@@ -54,6 +64,16 @@ inline double exp_neg(double x)
   return p * scale;
 }
 
+// the kernel's exp(-q^2)
+inline double kernel_exp(double x)
+{
+#if TRIBO_SPH_SIMD
+  return exp_neg(x);
+#else
+  return std::exp(x);
+#endif
+}
+
 // 1 / pi^{3/2}
 static constexpr double INV_PI32 = 0.17958712212516656;
 
@@ -61,7 +81,7 @@ static constexpr double INV_PI32 = 0.17958712212516656;
 inline double kernel_w(double r, double h)
 {
   const double q2 = (r * r) / (h * h);
-  return (2.5 - q2) * exp_neg(-q2) * INV_PI32 / (h * h * h);
+  return (2.5 - q2) * kernel_exp(-q2) * INV_PI32 / (h * h * h);
 }
 
 // dW/dr = -(2 q / (pi^{3/2} h^4)) (7/2 - q^2) exp(-q^2)
@@ -70,7 +90,7 @@ inline double kernel_dwdr(double r, double h)
   const double q = r / h;
   const double q2 = q * q;
   const double h2 = h * h;
-  return -2.0 * q * (3.5 - q2) * exp_neg(-q2) * INV_PI32 / (h2 * h2);
+  return -2.0 * q * (3.5 - q2) * kernel_exp(-q2) * INV_PI32 / (h2 * h2);
 }
 
 // (1/r) dW/dr from r^2 and 1/h, so that grad_i W_ij = kernel_f_inv(r_ij^2, 1/h) (x_i - x_j)
@@ -79,7 +99,7 @@ inline double kernel_f_inv(double rsq, double hinv)
 {
   const double hinv2 = hinv * hinv;
   const double q2 = rsq * hinv2;
-  return -2.0 * (3.5 - q2) * exp_neg(-q2) * INV_PI32 * hinv2 * hinv2 * hinv;
+  return -2.0 * (3.5 - q2) * kernel_exp(-q2) * INV_PI32 * hinv2 * hinv2 * hinv;
 }
 
 // the same from h
