@@ -85,6 +85,21 @@ foreach(y ${STYLE_YAMLS})
 endforeach()
 add_tribo_test(test_tribology RANKS 1 2 SOURCES test_tribology.cpp)
 
+# the pair tests again against the scalar pair loop, where the plugin's is the SIMD one
+if(TARGET tribosph_scalar)
+  add_dependencies(test_pair_tribo_sph tribosph_scalar)
+  set(_scalar_env "${TEST_ENV};TRIBO_SPH_TEST_PLUGIN=$<TARGET_FILE:tribosph_scalar>")
+  add_test(NAME test_pair_tribo_sph_scalar COMMAND test_pair_tribo_sph)
+  set_tests_properties(test_pair_tribo_sph_scalar PROPERTIES ENVIRONMENT "${_scalar_env}"
+                       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  foreach(y ${STYLE_YAMLS})
+    get_filename_component(_stem ${y} NAME_WE)
+    add_test(NAME test_yaml_styles_${_stem}_scalar COMMAND test_yaml_styles ${y})
+    set_tests_properties(test_yaml_styles_${_stem}_scalar PROPERTIES ENVIRONMENT "${_scalar_env}"
+                         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  endforeach()
+endif()
+
 # the host LAMMPS itself (only when it came from tools/build-lammps.sh, which gives LAMMPS_ROOT)
 if(LAMMPS_BINARY)
   string(REGEX REPLACE ".*\"(.*)\".*" "\\1" _version "${_lmpver}")

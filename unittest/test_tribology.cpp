@@ -330,7 +330,7 @@ TEST_F(SlideTest, ReproducibleAcrossRanksNewtonAndRestart)
     std::vector<char *> argv;
     for (auto &a : args) argv.push_back(&a[0]);
     lmp = new LAMMPS_NS::LAMMPS((int) argv.size(), argv.data(), MPI_COMM_SELF);
-    cmd(std::string("plugin load ") + TRIBO_SPH_PLUGIN);
+    cmd("plugin load " + TriboTest::plugin_file());
   }
   scene();
   cmd("run 0 post no");

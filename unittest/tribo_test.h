@@ -12,6 +12,7 @@
 #include "gtest/gtest.h"
 
 #include <mpi.h>
+#include <cstdlib>
 #include <functional>
 #include <regex>
 #include <string>
@@ -22,6 +23,14 @@
 #endif
 
 namespace TriboTest {
+
+// the plugin under test: TRIBO_SPH_TEST_PLUGIN overrides the one the test was built with
+// (ctest runs the pair tests again against the scalar build of the pair loop)
+inline std::string plugin_file()
+{
+  const char *p = std::getenv("TRIBO_SPH_TEST_PLUGIN");
+  return (p && *p) ? p : TRIBO_SPH_PLUGIN;
+}
 
 inline std::string source_dir()
 {
@@ -41,7 +50,7 @@ class LammpsTest : public ::testing::Test {
     std::vector<char *> argv;
     for (auto &a : args) argv.push_back(&a[0]);
     lmp = new LAMMPS_NS::LAMMPS((int) argv.size(), argv.data(), MPI_COMM_WORLD);
-    cmd(std::string("plugin load ") + TRIBO_SPH_PLUGIN);
+    cmd("plugin load " + plugin_file());
   }
   void close()
   {
