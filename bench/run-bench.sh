@@ -171,7 +171,8 @@ if [ "${BENCH_SCENE:-1}" = 1 ]; then
     echo "the rms difference of mu(x) along the slide, and the rise of the L4 temperature; cost ="
     echo "LAMMPS's loop time over that of the main job's settings (cutoff 3h, h fixed, dt 50 ps).  The particle spacing is"
     echo "the paper's coarse-grained a_CG and is not a knob here (the interface springs are per"
-    echo "particle pair)."
+    echo "particle pair).  dt 15, 30, 50 and 70 ps are 0.46, 0.93, 1.55 and 2.2 times fix tribo/sph's CFL"
+    echo "estimate of 32.3 ps (courant 0.15)."
     echo
     cat "$scene/scene-knobs.md"
     echo
