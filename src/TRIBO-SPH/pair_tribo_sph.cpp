@@ -457,10 +457,11 @@ void PairTriboSPH::eval_range(int ifrom, int ito, const Accum &acc)
 /* ----------------------------------------------------------------------
    the one neighbour pass over list entries [ifrom, ito): force, d rho/dt, du/dt and L,
    for eqs. (1)-(3), into the accumulators given (the style's own, or a thread's).
-   The j loop runs on SIMD lanes: the per-atom arrays are read and written through their
-   contiguous row-major storage (gathers and scatters), the i sums are SIMD reductions, and
-   the scatters to j are free of conflicts because a neighbour appears once in i's list.
-   With the virial (EVFLAG) the loop runs serially: those steps are rare.
+   Built for AVX-512 (TRIBO_SPH_SIMD) the j loop runs on SIMD lanes: the per-atom arrays are
+   read and written through their contiguous row-major storage (gathers and scatters), the
+   i sums are SIMD reductions, and the scatters to j are free of conflicts because a
+   neighbour appears once in i's list.  With the virial (EVFLAG) the loop runs serially:
+   those steps are rare.
 ------------------------------------------------------------------------- */
 
 template <class T> static inline T *rows(T **a)
