@@ -33,8 +33,7 @@ using namespace FixConst;
 
 FixTriboHeat::FixTriboHeat(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), courant(0.1), dtv(0.0), have_prev(0), pending_store(0), idtemp0(-1),
-    own_state(0), held_heat(0.0), held_rate_prev(0.0), pair(nullptr), iface(nullptr),
-    fix_sph(nullptr)
+    own_state(0), held_heat(0.0), held_rate_prev(0.0), pair(nullptr), iface(nullptr)
 {
   if (narg < 4) utils::missing_cmd_args(FLERR, "fix tribo/heat", error);
   if (!modify->get_fix_by_style("^tribo/heat$").empty())
@@ -125,9 +124,8 @@ void FixTriboHeat::init()
   if (!pair) error->all(FLERR, "Fix tribo/heat needs pair style tribo/sph (alone or in a hybrid)");
   // friction heat and contact conduction, if the scene has interface springs
   iface = dynamic_cast<PairTriboInterface *>(force->pair_match("^tribo/interface$", 0, 0));
-  auto sphfixes = modify->get_fix_by_style("^tribo/sph$");
-  if (sphfixes.empty()) error->all(FLERR, "Fix tribo/heat needs fix tribo/sph");
-  fix_sph = dynamic_cast<FixTriboSPH *>(sphfixes[0]);
+  if (modify->get_fix_by_style("^tribo/sph$").empty())
+    error->all(FLERR, "Fix tribo/heat needs fix tribo/sph");
   for (auto &h : holds) {
     const int ig = group->find(h.group);
     if (ig < 0) error->all(FLERR, "Fix tribo/heat hold: group {} no longer exists", h.group);
@@ -301,16 +299,20 @@ void FixTriboHeat::reset_dt()
 
 double FixTriboHeat::dt_estimate_local() const
 {
+  // the pair style and fix tribo/sph looked up at each call: this may run between runs (fix
+  // tribo/sph's CFL estimate as a fix output), after either was replaced
   double dtmin = 1.0e300;
-  if (!pair || !fix_sph || !pair->conduction_on()) return dtmin;
+  auto *sph_pair = dynamic_cast<PairTriboSPH *>(force->pair_match("^tribo/sph", 0, 0));
+  auto sphfixes = modify->get_fix_by_style("^tribo/sph$");
+  if (!sph_pair || sphfixes.empty() || !sph_pair->conduction_on()) return dtmin;
   const double *temp = atom->temperature;
-  const double *rho = fix_sph->density();
+  const double *rho = dynamic_cast<FixTriboSPH *>(sphfixes[0])->density();
   const int *type = atom->type;
   for (int i = 0; i < atom->nlocal; i++) {
-    if (!(atom->mask[i] & groupbit) || !pair->has_material(type[i])) continue;
+    if (!(atom->mask[i] & groupbit) || !sph_pair->has_material(type[i])) continue;
     const double kappa = table.conductivity(temp[i]);
     if (kappa <= 0.0) continue;
-    const double h = pair->smoothing_length_of(i);
+    const double h = sph_pair->smoothing_length_of(i);
     dtmin = MIN(dtmin, courant * h * h * rho[i] * table.heat_capacity(temp[i]) / kappa);
   }
   return dtmin;

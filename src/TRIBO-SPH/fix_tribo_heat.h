@@ -21,7 +21,6 @@ namespace LAMMPS_NS {
 
 class PairTriboSPH;
 class PairTriboInterface;
-class FixTriboSPH;
 
 class FixTriboHeat : public Fix {
  public:
@@ -67,7 +66,6 @@ class FixTriboHeat : public Fix {
 
   PairTriboSPH *pair;
   PairTriboInterface *iface;
-  FixTriboSPH *fix_sph;
 
   double held_temperature(int i) const;
   double heating(int i) const;

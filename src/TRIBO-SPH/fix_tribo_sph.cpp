@@ -39,7 +39,7 @@ static constexpr char RATE_PROPS[] = "d_tribo_drho_prev d_tribo_de_prev d2_tribo
 
 FixTriboSPH::FixTriboSPH(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), courant(0.15), adapt(0), have_prev(0), pending_store(0), irho(-1), ie(-1), is(-1), idrho0(-1),
-    ide0(-1), ids0(-1), if0(-1), pair(nullptr), fix_heat(nullptr)
+    ide0(-1), ids0(-1), if0(-1), pair(nullptr)
 {
   if (!modify->get_fix_by_style("^tribo/sph$").empty())
     error->all(FLERR, "Fix tribo/sph may be defined only once (fix {} exists); one fix "
@@ -138,8 +138,6 @@ void FixTriboSPH::init()
   find_state();
   pair = dynamic_cast<PairTriboSPH *>(force->pair_match("^tribo/sph", 0, 0));
   if (!pair) error->all(FLERR, "Fix tribo/sph needs pair style tribo/sph (alone or in a hybrid)");
-  auto heatfixes = modify->get_fix_by_style("^tribo/heat$");
-  fix_heat = heatfixes.empty() ? nullptr : dynamic_cast<FixTriboHeat *>(heatfixes[0]);
   dtv = update->dt;
 
   // atoms that were never given a density start at the reference density of their type
@@ -342,7 +340,10 @@ double FixTriboSPH::cfl_estimate_local()
     const double c = pair->sound_speed_of(type[i], rho[i]);
     dtmin = MIN(dtmin, courant * pair->smoothing_length_of(i) / (c + vmag));
   }
-  if (fix_heat) dtmin = MIN(dtmin, fix_heat->dt_estimate_local());
+  // looked up at each call: fix tribo/heat may be deleted or defined between runs
+  auto heatfixes = modify->get_fix_by_style("^tribo/heat$");
+  if (!heatfixes.empty())
+    dtmin = MIN(dtmin, dynamic_cast<FixTriboHeat *>(heatfixes[0])->dt_estimate_local());
   return dtmin;
 }
 

@@ -19,7 +19,6 @@ FixStyle(tribo/sph,FixTriboSPH);
 namespace LAMMPS_NS {
 
 class PairTriboSPH;
-class FixTriboHeat;
 
 class FixTriboSPH : public Fix {
  public:
@@ -52,7 +51,6 @@ class FixTriboSPH : public Fix {
   int pending_store;    // store the setup rates at the first step
   int irho, ie, is, idrho0, ide0, ids0, if0;
   PairTriboSPH *pair;
-  FixTriboHeat *fix_heat;    // its conduction limit is part of the CFL estimate
   std::string propid, rateid;
   std::vector<std::string> created;
 

@@ -497,6 +497,12 @@ void PairTriboSPH::eval(int ifrom, int ito, const Accum &acc)
     const double a0i = pi[PA0], a1i = pi[PA0 + 1], a2i = pi[PA0 + 2], a3i = pi[PA0 + 3],
                  a4i = pi[PA0 + 4], a5i = pi[PA0 + 5];
     const double ki = HEAT ? pi[PK] : 0.0, ti = HEAT ? pi[PT] : 0.0;
+    // i's artificial stress and spacing, hoisted (a load of them per pair keeps GCC scalar)
+    const double *ai = ASTRESS ? ap + (bigint) NAPREP * i : nullptr;
+    const double r0i = ASTRESS ? ai[AR0] : 0.0, r1i = ASTRESS ? ai[AR0 + 1] : 0.0,
+                 r2i = ASTRESS ? ai[AR0 + 2] : 0.0, r3i = ASTRESS ? ai[AR0 + 3] : 0.0,
+                 r4i = ASTRESS ? ai[AR0 + 4] : 0.0, r5i = ASTRESS ? ai[AR0 + 5] : 0.0,
+                 dpi = ASTRESS ? ai[ADP] : 0.0;
     double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, dei = 0.0;
     // L_i and the virial as scalars: SIMD reductions over arrays do not vectorise here
     double l0 = 0.0, l1 = 0.0, l2 = 0.0, l3 = 0.0, l4 = 0.0, l5 = 0.0, l6 = 0.0, l7 = 0.0,
@@ -530,15 +536,16 @@ void PairTriboSPH::eval(int ifrom, int ito, const Accum &acc)
              syz = a5i + pr[jp + PA0 + 5];
       if (ASTRESS) {
         // (R_i + R_j) f^4, f = W(r) / W(mean spacing): strongest between close pairs
-        const int ia = NAPREP * i, ja = NAPREP * j;
-        const double fw = kernel_w(std::sqrt(rsq), hij) / kernel_w(0.5 * (ap[ia + ADP] + ap[ja + ADP]), hij);
+        const int ja = NAPREP * j;
+        const double dp = 0.5 * (dpi + ap[ja + ADP]);
+        const double fw = kernel_w_rsq(rsq, hij) / kernel_w_rsq(dp * dp, hij);
         const double f4 = (fw * fw) * (fw * fw);
-        sxx += f4 * (ap[ia + AR0] + ap[ja + AR0]);
-        syy += f4 * (ap[ia + AR0 + 1] + ap[ja + AR0 + 1]);
-        szz += f4 * (ap[ia + AR0 + 2] + ap[ja + AR0 + 2]);
-        sxy += f4 * (ap[ia + AR0 + 3] + ap[ja + AR0 + 3]);
-        sxz += f4 * (ap[ia + AR0 + 4] + ap[ja + AR0 + 4]);
-        syz += f4 * (ap[ia + AR0 + 5] + ap[ja + AR0 + 5]);
+        sxx += f4 * (r0i + ap[ja + AR0]);
+        syy += f4 * (r1i + ap[ja + AR0 + 1]);
+        szz += f4 * (r2i + ap[ja + AR0 + 2]);
+        sxy += f4 * (r3i + ap[ja + AR0 + 3]);
+        sxz += f4 * (r4i + ap[ja + AR0 + 4]);
+        syz += f4 * (r5i + ap[ja + AR0 + 5]);
       }
       const double tgx = fk * (sxx * dx + sxy * dy + sxz * dz);
       const double tgy = fk * (sxy * dx + syy * dy + syz * dz);

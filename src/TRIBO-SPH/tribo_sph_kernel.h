@@ -17,8 +17,9 @@
 #include <cstdint>
 #include <cstring>
 
+// (not with reassociating floating-point flags, which fold exp_neg's rounding to an integer)
 #ifndef TRIBO_SPH_SIMD
-#if defined(__AVX512F__)
+#if defined(__AVX512F__) && !defined(__FAST_MATH__) && !defined(__INTEL_LLVM_COMPILER)
 #define TRIBO_SPH_SIMD 1
 #else
 #define TRIBO_SPH_SIMD 0
@@ -77,11 +78,17 @@ inline double kernel_exp(double x)
 // 1 / pi^{3/2}
 static constexpr double INV_PI32 = 0.17958712212516656;
 
+// W from r^2 (no square root, so that loops that use it vectorise)
+inline double kernel_w_rsq(double rsq, double h)
+{
+  const double q2 = rsq / (h * h);
+  return (2.5 - q2) * kernel_exp(-q2) * INV_PI32 / (h * h * h);
+}
+
 // W(r,h)
 inline double kernel_w(double r, double h)
 {
-  const double q2 = (r * r) / (h * h);
-  return (2.5 - q2) * kernel_exp(-q2) * INV_PI32 / (h * h * h);
+  return kernel_w_rsq(r * r, h);
 }
 
 // dW/dr = -(2 q / (pi^{3/2} h^4)) (7/2 - q^2) exp(-q^2)
