@@ -36,8 +36,9 @@ if [ "${BENCH_SIDE:-1}" = 1 ]; then
   for r in $(seq 1 "$rounds"); do
     for name in "${order[@]}"; do
       # shellcheck disable=SC2086
-      out=$("$LMP" -in ${runs[$name]} -var nsteps "$nsteps" -log none -echo none 2>&1)
-      s=$(grep -oE '[0-9.]+ katom-step/s' <<<"$out" | cut -d' ' -f1)
+      # (under set -e a failing command substitution would end the script without a word)
+      out=$("$LMP" -in ${runs[$name]} -var nsteps "$nsteps" -log none -echo none 2>&1) || true
+      s=$(grep -oE '[0-9.]+ katom-step/s' <<<"$out" | cut -d' ' -f1) || true
       # half-list neighbours per atom from the "Neighs:" line (RHEO's "Ave neighs/atom"
       # counts its full list)
       n=$(awk '/^Neighs:/ {printf "%.1f", $2 / 25215; exit}' <<<"$out")
@@ -93,10 +94,10 @@ measure() {
     launch=(mpirun -np "$np")
     [ "$(id -u)" = 0 ] && launch+=(--allow-run-as-root)
   fi
-  out=$("${launch[@]}" "$LMP" "$@" -log none -echo none 2>&1)
+  out=$("${launch[@]}" "$LMP" "$@" -log none -echo none 2>&1) || true
   local s m
-  s=$(grep -oE '[0-9.]+ katom-step/s' <<<"$out" | cut -d' ' -f1)
-  m=$(grep -m1 'Per MPI rank memory' <<<"$out" | awk -F= '{split($2, v, "|"); print v[2]}')
+  s=$(grep -oE '[0-9.]+ katom-step/s' <<<"$out" | cut -d' ' -f1) || true
+  m=$(grep -m1 'Per MPI rank memory' <<<"$out" | awk -F= '{split($2, v, "|"); print v[2]}') || true
   [ -n "$s" ] || { echo "run-bench: failed: $*" >&2; tail -5 <<<"$out" >&2; exit 1; }
   awk -v s="$s" -v m="$m" -v np="$np" -v n="$natoms" 'BEGIN {printf "%s %.0f\n", s, m * np * 1048576 / n}'
 }
@@ -168,7 +169,8 @@ if [ "${BENCH_SCENE:-1}" = 1 ]; then
     echo
     echo "examples/friction-iron, Case 2 at 50 m/s, the first 5 um of the slide, 2 MPI ranks; each"
     echo "row against the finest setting (kernel cutoff 4h, dt 15 ps): the mean of mu from 1 a_CG on,"
-    echo "the rms difference of mu(x) along the slide, and the rise of the L4 temperature; cost ="
+    echo "the rms difference of mu(x) along the slide, and the rise of the L4 temperature, all up to the"
+    echo "distance every run reaches (its output rows fall elsewhere for other time steps); cost ="
     echo "LAMMPS's loop time over that of the main job's settings (cutoff 3h, h fixed, dt 50 ps).  The particle spacing is"
     echo "the paper's coarse-grained a_CG and is not a knob here (the interface springs are per"
     echo "particle pair).  dt 15, 30, 50 and 70 ps are 0.46, 0.93, 1.55 and 2.2 times fix tribo/sph's CFL"

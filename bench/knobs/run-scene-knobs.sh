@@ -27,11 +27,15 @@ dt70ps 3 fixed 7e-5"
 while read -r name kcut hmode dt; do
   d=$runs/$name
   mkdir -p "$d"
-  echo "$name $kcut $hmode $dt" > "$d/setting.txt"
-  if grep -qs "^Loop time" "$d/log.lammps"; then
+  # keep a complete run only if it had this setting and this length
+  if grep -qs "^Loop time" "$d/log.lammps" &&
+     [ "$(cat "$d/setting.txt" 2>/dev/null)" = "$name $kcut $hmode $dt" ] &&
+     [ "$(cat "$d/length.txt" 2>/dev/null)" = "$length" ]; then
     echo "run-scene-knobs: $name kept from an earlier run"
     continue
   fi
+  echo "$name $kcut $hmode $dt" > "$d/setting.txt"
+  echo "$length" > "$d/length.txt"
   # mpirun reads standard input: keep it off the list of settings
   if (cd "$top/examples/friction-iron" && "${launch[@]}" "$LMP" -in in.friction-iron -var case 2 \
         -var V 50 -var length "$length" -var dt "$dt" -var kcut "$kcut" -var hmode "$hmode" \

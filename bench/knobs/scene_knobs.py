@@ -34,10 +34,16 @@ def read_run(d):
     mu = load(os.path.join(d, "mu.dat"))
     temps = load(os.path.join(d, "temps.dat"))
     run["dist"], run["mu"] = mu[:, 1], mu[:, 2]
-    keep = run["dist"] >= A_CG
-    run["mu_mean"] = float(np.mean(run["mu"][keep]))
-    run["dT_L4"] = float(temps[-1, 5] - temps[0, 5])    # columns: step dist L1..L5
+    run["tdist"], run["TL4"] = temps[:, 1], temps[:, 5]    # columns: step dist L1..L5
     return run
+
+
+def at_common_end(run, end):
+    """mean mu over [a_CG, end] and the L4 rise at end, the same distance for every run
+    (the output rows of runs with other time steps fall at other distances)"""
+    grid = np.linspace(A_CG, end, 400)
+    run["mu_mean"] = float(np.mean(np.interp(grid, run["dist"], run["mu"])))
+    run["dT_L4"] = float(np.interp(end, run["tdist"], run["TL4"]) - run["TL4"][0])
 
 
 def main(runs_dir, out_md, out_png):
@@ -47,7 +53,10 @@ def main(runs_dir, out_md, out_png):
     ref = next(r for r in runs if r["name"].startswith("finest"))
     if not ref["ok"]:
         raise SystemExit("scene_knobs: the reference run stopped: " + ref["why"])
-    end = min(r["dist"][-1] for r in runs if r["ok"])
+    end = min(min(r["dist"][-1], r["tdist"][-1]) for r in runs if r["ok"])
+    for r in runs:
+        if r["ok"]:
+            at_common_end(r, end)
     grid = np.linspace(A_CG, end, 400)
     mu_ref = np.interp(grid, ref["dist"], ref["mu"])
     lines = ["| setting | cutoff / h | h | dt (ps) | loop s (steps) | cost / main job | mean mu "
