@@ -100,6 +100,7 @@ message(STATUS "TRIBO-SPH compile flags for the pair loop: ${TRIBO_SPH_SIMD_FLAG
 # with AVX-512 the pair loop runs on SIMD lanes (TRIBO_SPH_SIMD in tribo_sph_kernel.h)
 include(CheckCXXSourceCompiles)
 string(REPLACE ";" " " CMAKE_REQUIRED_FLAGS "${TRIBO_SPH_SIMD_FLAGS}")
+unset(TRIBO_SPH_AVX512 CACHE)    # checked again at every configure: TRIBO_SPH_ARCH may change
 check_cxx_source_compiles("#ifndef __AVX512F__\n#error scalar\n#endif\nint main() { return 0; }"
                           TRIBO_SPH_AVX512)
 unset(CMAKE_REQUIRED_FLAGS)
