@@ -1,7 +1,9 @@
 // The kernel and the local physics alone (no LAMMPS): normalisation, derivative, moments,
-// Jaumann rate against explicit 3x3 matrix algebra, viscosity and conduction signs.
+// Jaumann rate against explicit 3x3 matrix algebra, viscosity and conduction signs; the
+// pair loop's neighbour compaction against a brute-force filter.
 
 #include "tribo_sph_kernel.h"
+#include "tribo_sph_neigh.h"
 #include "tribo_sph_physics.h"
 
 #include "gtest/gtest.h"
@@ -174,4 +176,45 @@ TEST(Physics, ArtificialStressIsMinusEpsTimesTheTensilePart)
   artificial_stress(uni, eps, r);
   EXPECT_NEAR(r[0], -0.6, 1e-15);
   for (int c = 1; c < 6; c++) EXPECT_NEAR(r[c], 0.0, 1e-15);
+}
+
+// the pair loop's first sweep: the neighbours inside the support, in list order, with their
+// separation and h_ij, against a plain filter; special-bond bits in the list are masked off
+TEST(Compaction, KeepsTheNeighboursInsideTheSupportInOrder)
+{
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> pos(0.0, 4.0), hr(0.9, 1.1);
+  const int natoms = 300, hstride = 3, mask = 0x1fffffff;
+  std::vector<double> x(3 * natoms), h(hstride * natoms, -1.0);
+  for (double &c : x) c = pos(gen);
+  for (int k = 0; k < natoms; k++) h[hstride * k] = hr(gen);
+  const double xi = 2.0, yi = 2.1, zi = 1.9, hi = 1.0, kcutsq = 1.5 * 1.5;
+  for (int jnum : {0, 1, 7, 8, 9, 64, 299}) {
+    std::vector<int> jlist(jnum);
+    for (int jj = 0; jj < jnum; jj++) jlist[jj] = (jj + 1) | ((jj % 3) << 30);
+    const int cap = jnum + COMPACT_PAD;
+    std::vector<int> js(cap);
+    std::vector<double> c(5 * cap);
+    const Compacted out = {js.data(), &c[0], &c[cap], &c[2 * cap], &c[3 * cap], &c[4 * cap]};
+    const int n = compact_neighbours(jlist.data(), jnum, mask, x.data(), h.data(), hstride, xi,
+                                     yi, zi, hi, kcutsq, out);
+    int expect = 0;
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & mask;
+      const double dx = xi - x[3 * j], dy = yi - x[3 * j + 1], dz = zi - x[3 * j + 2];
+      const double hij = 0.5 * (hi + h[hstride * j]);
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      if (rsq >= kcutsq * hij * hij) continue;
+      ASSERT_LT(expect, n) << jnum;
+      EXPECT_EQ(js[expect], j);
+      EXPECT_EQ(out.dx[expect], dx);
+      EXPECT_EQ(out.dy[expect], dy);
+      EXPECT_EQ(out.dz[expect], dz);
+      EXPECT_DOUBLE_EQ(out.rsq[expect], rsq);
+      EXPECT_EQ(out.h[expect], hij);
+      expect++;
+    }
+    EXPECT_EQ(n, expect) << jnum;
+    if (jnum == 299) EXPECT_GT(expect, 10);
+  }
 }

@@ -19,10 +19,12 @@
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "tribo_sph_kernel.h"
+#include "tribo_sph_neigh.h"
 #include "tribo_sph_physics.h"
 
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 using namespace LAMMPS_NS;
 using namespace LAMMPS_NS::TriboSPH;
@@ -462,17 +464,24 @@ void PairTriboSPH::eval_range(int ifrom, int ito, const Accum &acc)
 /* ----------------------------------------------------------------------
    the one neighbour pass over list entries [ifrom, ito): force, d rho/dt, du/dt and L,
    for eqs. (1)-(3), into the accumulators given (the style's own, or a thread's).
-   Built for AVX-512 (TRIBO_SPH_SIMD) the j loop runs on SIMD lanes: the per-atom arrays are
-   read and written through their contiguous row-major storage (gathers and scatters), the
-   i sums are SIMD reductions, and the scatters to j are free of conflicts because a
-   neighbour appears once in i's list.  With the virial (EVFLAG) the loop runs serially:
-   those steps are rare.
+   Per atom i in three sweeps over its neighbours, so that the costly middle one reads and
+   writes contiguous columns and runs on SIMD lanes without scatters:
+     1. the neighbours inside the kernel support, compacted with their separation and h_ij
+        (tribo_sph_neigh.h), so that the list's skin costs nothing below;
+     2. the pair terms (on SIMD lanes with TRIBO_SPH_SIMD): i's sums as reductions, j's
+        values gathered, what each pair gives j into the pair scratch;
+     3. those values added to the j atoms, and the virial, in a scalar sweep.
+   A scatter of 14 sums per pair from the SIMD lanes cost more than this scalar sweep on
+   AMD EPYC (bench/performance-notes.md).
 ------------------------------------------------------------------------- */
 
 template <class T> static inline T *rows(T **a)
 {
   return a ? a[0] : nullptr;
 }
+
+// columns of the pair scratch: sweep 1 writes the first five, sweep 2 the others
+enum { CDX = 0, CDY, CDZ, CRSQ, CH, CFX, CFY, CFZ, CDRHO, CDE, CVX, CVY, CVZ, CGX, CGY, CGZ, NCOL };
 
 template <int EVFLAG, int STRESS, int HEAT, int NEWTON, int ASTRESS>
 void PairTriboSPH::eval(int ifrom, int ito, const Accum &acc)
@@ -493,6 +502,22 @@ void PairTriboSPH::eval(int ifrom, int ito, const Accum &acc)
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
 
+  // the pair scratch of this call (a thread's own in the OPENMP variant), a column per value
+  int cap = 0;
+  for (int ii = ifrom; ii < ito; ii++) cap = MAX(cap, numneigh[ilist[ii]]);
+  cap += COMPACT_PAD;
+  std::vector<int> jidx(cap);
+  std::vector<double> scratch((size_t) NCOL * cap);
+  int *const js = jidx.data();
+  double *const c = scratch.data();
+  double *const cdx = c + CDX * cap, *const cdy = c + CDY * cap, *const cdz = c + CDZ * cap,
+                *const crsq = c + CRSQ * cap, *const ch = c + CH * cap, *const cfx = c + CFX * cap,
+                *const cfy = c + CFY * cap, *const cfz = c + CFZ * cap,
+                *const cdrho = c + CDRHO * cap, *const cde = c + CDE * cap,
+                *const cvx = c + CVX * cap, *const cvy = c + CVY * cap, *const cvz = c + CVZ * cap,
+                *const cgx = c + CGX * cap, *const cgy = c + CGY * cap, *const cgz = c + CGZ * cap;
+  const Compacted cols = {js, cdx, cdy, cdz, crsq, ch};
+
   for (int ii = ifrom; ii < ito; ii++) {
     const int i = ilist[ii];
     const double *pi = pr + (bigint) NPREP * i;
@@ -508,26 +533,24 @@ void PairTriboSPH::eval(int ifrom, int ito, const Accum &acc)
                  r2i = ASTRESS ? ai[AR0 + 2] : 0.0, r3i = ASTRESS ? ai[AR0 + 3] : 0.0,
                  r4i = ASTRESS ? ai[AR0 + 4] : 0.0, r5i = ASTRESS ? ai[AR0 + 5] : 0.0,
                  dpi = ASTRESS ? ai[ADP] : 0.0;
+
+    // sweep 1
+    const int n = compact_neighbours(firstneigh[i], numneigh[i], NEIGHMASK, x, pr + PH, NPREP, xi,
+                                     yi, zi, hi, kcutsq, cols);
+
+    // sweep 2
     double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, dei = 0.0;
-    // L_i and the virial as scalars: SIMD reductions over arrays do not vectorise here
+    // L_i as scalars: SIMD reductions over arrays do not vectorise here
     double l0 = 0.0, l1 = 0.0, l2 = 0.0, l3 = 0.0, l4 = 0.0, l5 = 0.0, l6 = 0.0, l7 = 0.0,
            l8 = 0.0;
-    double v0 = 0.0, v1 = 0.0, v2 = 0.0, v3 = 0.0, v4 = 0.0, v5 = 0.0;
-
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-#pragma omp simd if(simd : EVFLAG == 0 && TRIBO_SPH_SIMD) \
-    reduction(+ : fxi, fyi, fzi, drhoi, dei, l0, l1, l2, l3, l4, l5, l6, l7, l8, v0, v1, v2, v3, v4, v5)
-    for (int jj = 0; jj < jnum; jj++) {
+#pragma omp simd if(simd : TRIBO_SPH_SIMD) \
+    reduction(+ : fxi, fyi, fzi, drhoi, dei, l0, l1, l2, l3, l4, l5, l6, l7, l8)
+    for (int k = 0; k < n; k++) {
       // scalars only: a local array in the body would become a per-lane array in memory;
       // int offsets, which gathers take (they overflow only past 1.6e8 atoms per rank)
-      const int j = jlist[jj] & NEIGHMASK;
+      const int j = js[k];
       const int jp = NPREP * j;
-      const double dx = xi - x[3 * j], dy = yi - x[3 * j + 1], dz = zi - x[3 * j + 2];
-      const double rsq = dx * dx + dy * dy + dz * dz;
-      const double hij = 0.5 * (hi + pr[jp + PH]);
-      if (rsq >= kcutsq * hij * hij) continue;
-
+      const double dx = cdx[k], dy = cdy[k], dz = cdz[k], rsq = crsq[k], hij = ch[k];
       const double fk = kernel_f_inv(rsq, 1.0 / hij);    // grad_i W_ij = fk * dx
       const double dvx = vxi - v[3 * j], dvy = vyi - v[3 * j + 1], dvz = vzi - v[3 * j + 2];
       const double vdotr = dvx * dx + dvy * dy + dvz * dz;
@@ -574,10 +597,15 @@ void PairTriboSPH::eval(int ifrom, int ito, const Accum &acc)
         dei += mj * q;
         dej -= mi * q;
       }
+      cfx[k] = fx;
+      cfy[k] = fy;
+      cfz[k] = fz;
+      cdrho[k] = mi * frho;
+      cde[k] = dej;
 
-      // L_i -= V_j (v_i - v_j) (x) grad_i W, and the same with V_i for j
-      const double gx = fk * dx, gy = fk * dy, gz = fk * dz;
+      // L_i -= V_j (v_i - v_j) (x) grad_i W (and sweep 3 the same with V_i for j)
       if (STRESS) {
+        const double gx = fk * dx, gy = fk * dy, gz = fk * dz;
         const double volj = pr[jp + PVOL];
         const double wx = volj * dvx, wy = volj * dvy, wz = volj * dvz;
         l0 -= wx * gx;
@@ -589,16 +617,28 @@ void PairTriboSPH::eval(int ifrom, int ito, const Accum &acc)
         l6 -= wz * gx;
         l7 -= wz * gy;
         l8 -= wz * gz;
+        cvx[k] = voli * dvx;
+        cvy[k] = voli * dvy;
+        cvz[k] = voli * dvz;
+        cgx[k] = gx;
+        cgy[k] = gy;
+        cgz[k] = gz;
       }
+    }
 
+    // sweep 3
+    double v0 = 0.0, v1 = 0.0, v2 = 0.0, v3 = 0.0, v4 = 0.0, v5 = 0.0;
+    for (int k = 0; k < n; k++) {
+      const int j = js[k];
       if (NEWTON || j < nlocal) {
-        f[3 * j] -= fx;
-        f[3 * j + 1] -= fy;
-        f[3 * j + 2] -= fz;
-        drho[j] += mi * frho;
-        dedt[j] += dej;
+        f[3 * j] -= cfx[k];
+        f[3 * j + 1] -= cfy[k];
+        f[3 * j + 2] -= cfz[k];
+        drho[j] += cdrho[k];
+        dedt[j] += cde[k];
         if (STRESS) {
-          const double wx = voli * dvx, wy = voli * dvy, wz = voli * dvz;
+          const double wx = cvx[k], wy = cvy[k], wz = cvz[k];
+          const double gx = cgx[k], gy = cgy[k], gz = cgz[k];
           double *lj = lgrad + 9 * j;
           lj[0] -= wx * gx;
           lj[1] -= wx * gy;
@@ -611,8 +651,9 @@ void PairTriboSPH::eval(int ifrom, int ito, const Accum &acc)
           lj[8] -= wz * gz;
         }
       }
-
       if (EVFLAG) {
+        const double dx = cdx[k], dy = cdy[k], dz = cdz[k];
+        const double fx = cfx[k], fy = cfy[k], fz = cfz[k];
         const double vp[6] = {dx * fx, dy * fy, dz * fz, dx * fy, dx * fz, dy * fz};
         const double w = tally_virial(i, j, nlocal, NEWTON, vp, acc);
         v0 += w * vp[0];
