@@ -45,6 +45,11 @@ TEST_F(BadInput, PairStyleKeywords)
   EXPECT_LMP_ERROR(cmd("pair_style tribo/sph astress"), "pair_style tribo/sph astress");
   EXPECT_LMP_ERROR(cmd("pair_style tribo/sph stress plastic"), "stress must be 'elastic' or 'none'");
   EXPECT_LMP_ERROR(cmd("pair_style tribo/sph conduction maybe"), "Expected boolean");
+  EXPECT_LMP_ERROR(cmd("pair_style tribo/sph mechanics maybe"), "Expected boolean");
+  EXPECT_LMP_ERROR(cmd("pair_style tribo/sph mechanics no conduction no"),
+                   "mechanics no and conduction no computes nothing");
+  EXPECT_LMP_ERROR(cmd("pair_style tribo/sph mechanics no conduction yes astress 0.3"),
+                   "astress 0.3 acts on the stress, which mechanics no");
 }
 
 TEST_F(BadInput, PairCoeff)

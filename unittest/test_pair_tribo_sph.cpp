@@ -1,7 +1,8 @@
 // Rates and forces of pair tribo/sph against an independent brute-force O(N^2) evaluation of
 // eqs. (1)-(3) of the paper (doc/Howto_tribo_sph.rst), for a random 30-particle cluster of two materials
 // with random velocities, densities, stresses and temperatures; newton on and off, fixed and
-// adaptive h, with and without stress and conduction.  Run on 1 and 2 MPI ranks by ctest.
+// adaptive h, with and without stress and conduction, and conduction alone (mechanics no).
+// Run on 1 and 2 MPI ranks by ctest.
 
 #include "tribo_test.h"
 
@@ -49,6 +50,7 @@ double iron_kappa(double t)
 struct Options {
   bool newton, adaptive, stress, heat;
   double astress;    // Monaghan's artificial stress factor (0: off)
+  bool mech = true;  // off: conduction alone (pair_style tribo/sph mechanics no)
 };
 
 const double ETA = 1.2, KCUT = 3.0, VA = 0.1, VB = 0.1, EPS = 0.01;
@@ -109,11 +111,13 @@ std::vector<Rates> brute_force(const std::vector<Particle> &p, const std::map<in
         };
         t += std::pow(w(r) / w(0.5 * (dp[i] + dp[j])), 4) * (rart[i] + rart[j]);
       }
-      acc += p[j].mass * t * gradw;
-      drho += p[j].mass * vij.dot(gradw);
-      const Matrix3d vjig = (p[j].v - p[i].v) * gradw.transpose();
-      dedt += 0.5 * p[j].mass * (t.array() * vjig.array()).sum();
-      l += (p[j].mass / p[j].rho) * vjig;
+      if (o.mech) {
+        acc += p[j].mass * t * gradw;
+        drho += p[j].mass * vij.dot(gradw);
+        const Matrix3d vjig = (p[j].v - p[i].v) * gradw.transpose();
+        dedt += 0.5 * p[j].mass * (t.array() * vjig.array()).sum();
+        l += (p[j].mass / p[j].rho) * vjig;
+      }
       if (o.heat) {
         const double ki = iron_kappa(p[i].temp), kj = iron_kappa(p[j].temp);
         dedt += p[j].mass / (p[i].rho * p[j].rho) * (4.0 * ki * kj / (ki + kj)) *
@@ -177,9 +181,9 @@ TEST_P(PairBruteForce, RatesMatchIndependentSum)
   for (const auto &a : p)
     cmd(fmt::format("create_atoms {} single {:.17g} {:.17g} {:.17g} units box", a.type, a.x[0],
                     a.x[1], a.x[2]));
-  cmd(fmt::format("pair_style tribo/sph h {} stress {} conduction {} astress {}",
+  cmd(fmt::format("pair_style tribo/sph h {} stress {} conduction {} astress {} mechanics {}",
                   o.adaptive ? "adaptive hmax 1.2" : "fixed", o.stress ? "elastic" : "none",
-                  o.heat ? "yes" : "no", o.astress));
+                  o.heat ? "yes" : "no", o.astress, o.mech ? "yes" : "no"));
   cmds({"pair_coeff 1 1 7.86 1.075e8 5.25e7", "pair_coeff 2 2 8.9 1.4e8 4.8e7", "pair_coeff 1 2",
         "fix sph all tribo/sph"});
   if (o.heat) cmd("fix heat all tribo/heat Fe.thermal");
@@ -205,8 +209,9 @@ TEST_P(PairBruteForce, RatesMatchIndependentSum)
     escale = std::max(escale, std::fabs(r.dedt));
     sscale = std::max(sscale, r.ds.norm());
   }
-  ASSERT_GT(fscale, 0.0);
-  ASSERT_GT(rscale, 0.0);
+  // without the mechanics the forces and density rates must be exactly zero (tolerance 0)
+  ASSERT_EQ(fscale > 0.0, o.mech);
+  ASSERT_EQ(rscale > 0.0, o.mech);
   ASSERT_GT(escale, 0.0);
 
   auto *atom = lmp->atom;
@@ -238,12 +243,14 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(Options{true, false, true, true, 0.0}, Options{false, false, true, true, 0.0},
                       Options{true, true, true, true, 0.0}, Options{false, true, true, false, 0.0},
                       Options{true, false, false, false, 0.0}, Options{false, false, false, true, 0.0},
-                      Options{true, true, true, true, 0.3}, Options{false, false, true, false, 0.3}),
+                      Options{true, true, true, true, 0.3}, Options{false, false, true, false, 0.3},
+                      Options{true, false, false, true, 0.0, false},
+                      Options{false, true, false, true, 0.0, false}),
     [](const ::testing::TestParamInfo<Options> &info) {
       const Options &o = info.param;
       return std::string(o.newton ? "NewtonOn" : "NewtonOff") + (o.adaptive ? "Adaptive" : "Fixed") +
           (o.stress ? "Stress" : "NoStress") + (o.heat ? "Heat" : "NoHeat") +
-          (o.astress > 0.0 ? "ArtificialStress" : "");
+          (o.astress > 0.0 ? "ArtificialStress" : "") + (o.mech ? "" : "ConductionAlone");
     });
 
 // tribo/sph/omp (package omp 2) equals tribo/sph: forces, rates and virial of one evaluation

@@ -57,6 +57,7 @@ PairTriboSPH::PairTriboSPH(LAMMPS *lmp) :
   astress = 0.0;
   stress_flag = 1;
   conduction_flag = 1;
+  mech_flag = 1;
 
   comm_reverse = 11;
 }
@@ -169,8 +170,22 @@ void PairTriboSPH::settings(int narg, char **arg)
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style tribo/sph conduction", error);
       conduction_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "mechanics") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style tribo/sph mechanics", error);
+      mech_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
     } else
       error->all(FLERR, "Unknown pair style tribo/sph keyword '{}'", arg[iarg]);
+  }
+  if (!mech_flag) {
+    if (!conduction_flag)
+      error->all(FLERR, "Pair style tribo/sph with mechanics no and conduction no computes "
+                        "nothing; leave the style out, or set conduction yes");
+    if (astress > 0.0)
+      error->all(FLERR, "Pair style tribo/sph astress {} acts on the stress, which mechanics no "
+                        "does not compute; leave astress out", astress);
+    // no velocity gradient is computed: the stress rate is zero
+    stress_flag = 0;
   }
 }
 
@@ -442,7 +457,8 @@ void PairTriboSPH::finish_rates()
 template <int KEY>
 void PairTriboSPH::eval_key(PairTriboSPH *p, int ifrom, int ito, const Accum &acc)
 {
-  p->eval<(KEY >> 4) & 1, (KEY >> 3) & 1, (KEY >> 2) & 1, (KEY >> 1) & 1, KEY & 1>(ifrom, ito, acc);
+  p->eval<(KEY >> 4) & 1, (KEY >> 3) & 1, (KEY >> 2) & 1, (KEY >> 1) & 1, KEY & 1, 1>(ifrom, ito,
+                                                                                    acc);
 }
 
 template <int... KEYS>
@@ -456,6 +472,15 @@ void PairTriboSPH::eval_dispatch(std::integer_sequence<int, KEYS...>, int key, i
 
 void PairTriboSPH::eval_range(int ifrom, int ito, const Accum &acc)
 {
+  if (!mech_flag) {
+    // conduction alone (mechanics no): no stress, no artificial stress, no forces to tally
+    if (!heat_on) return;
+    if (force->newton_pair)
+      eval<0, 0, 1, 1, 0, 0>(ifrom, ito, acc);
+    else
+      eval<0, 0, 1, 0, 0, 0>(ifrom, ito, acc);
+    return;
+  }
   const int key = (evflag ? 16 : 0) | (stress_flag ? 8 : 0) | (heat_on ? 4 : 0) |
       (force->newton_pair ? 2 : 0) | (astress > 0.0 ? 1 : 0);
   eval_dispatch(std::make_integer_sequence<int, 32>(), key, ifrom, ito, acc);
@@ -483,7 +508,7 @@ template <class T> static inline T *rows(T **a)
 // columns of the pair scratch: sweep 1 writes the first five, sweep 2 the others
 enum { CDX = 0, CDY, CDZ, CRSQ, CH, CFX, CFY, CFZ, CDRHO, CDE, CVX, CVY, CVZ, CGX, CGY, CGZ, NCOL };
 
-template <int EVFLAG, int STRESS, int HEAT, int NEWTON, int ASTRESS>
+template <int EVFLAG, int STRESS, int HEAT, int NEWTON, int ASTRESS, int MECH>
 void PairTriboSPH::eval(int ifrom, int ito, const Accum &acc)
 {
   const double *const x = rows(atom->x);
@@ -552,78 +577,80 @@ void PairTriboSPH::eval(int ifrom, int ito, const Accum &acc)
       const int jp = NPREP * j;
       const double dx = cdx[k], dy = cdy[k], dz = cdz[k], rsq = crsq[k], hij = ch[k];
       const double fk = kernel_f_inv(rsq, 1.0 / hij);    // grad_i W_ij = fk * dx
-      const double dvx = vxi - v[3 * j], dvy = vyi - v[3 * j + 1], dvz = vzi - v[3 * j + 2];
-      const double vdotr = dvx * dx + dvy * dy + dvz * dz;
       const double mj = pr[jp + PM], rhoj = pr[jp + PRHO];
-      const double piij =
-          monaghan_pi(vdotr, rsq, hij, 0.5 * (ci + pr[jp + PC]), 0.5 * (rhoi + rhoj), va, vb, ve);
+      double dej = 0.0;
+      if (MECH) {
+        const double dvx = vxi - v[3 * j], dvy = vyi - v[3 * j + 1], dvz = vzi - v[3 * j + 2];
+        const double vdotr = dvx * dx + dvy * dy + dvz * dz;
+        const double piij = monaghan_pi(vdotr, rsq, hij, 0.5 * (ci + pr[jp + PC]),
+                                        0.5 * (rhoi + rhoj), va, vb, ve);
 
-      // T_ij . grad_i W with T_ij = A_i + A_j - Pi_ij I
-      double sxx = a0i + pr[jp + PA0] - piij, syy = a1i + pr[jp + PA0 + 1] - piij,
-             szz = a2i + pr[jp + PA0 + 2] - piij, sxy = a3i + pr[jp + PA0 + 3], sxz = a4i + pr[jp + PA0 + 4],
-             syz = a5i + pr[jp + PA0 + 5];
-      if (ASTRESS) {
-        // (R_i + R_j) f^4, f = W(r) / W(mean spacing): strongest between close pairs
-        const int ja = NAPREP * j;
-        const double dp = 0.5 * (dpi + ap[ja + ADP]);
-        const double fw = kernel_w_rsq(rsq, hij) / kernel_w_rsq(dp * dp, hij);
-        const double f4 = (fw * fw) * (fw * fw);
-        sxx += f4 * (r0i + ap[ja + AR0]);
-        syy += f4 * (r1i + ap[ja + AR0 + 1]);
-        szz += f4 * (r2i + ap[ja + AR0 + 2]);
-        sxy += f4 * (r3i + ap[ja + AR0 + 3]);
-        sxz += f4 * (r4i + ap[ja + AR0 + 4]);
-        syz += f4 * (r5i + ap[ja + AR0 + 5]);
+        // T_ij . grad_i W with T_ij = A_i + A_j - Pi_ij I
+        double sxx = a0i + pr[jp + PA0] - piij, syy = a1i + pr[jp + PA0 + 1] - piij,
+               szz = a2i + pr[jp + PA0 + 2] - piij, sxy = a3i + pr[jp + PA0 + 3],
+               sxz = a4i + pr[jp + PA0 + 4], syz = a5i + pr[jp + PA0 + 5];
+        if (ASTRESS) {
+          // (R_i + R_j) f^4, f = W(r) / W(mean spacing): strongest between close pairs
+          const int ja = NAPREP * j;
+          const double dp = 0.5 * (dpi + ap[ja + ADP]);
+          const double fw = kernel_w_rsq(rsq, hij) / kernel_w_rsq(dp * dp, hij);
+          const double f4 = (fw * fw) * (fw * fw);
+          sxx += f4 * (r0i + ap[ja + AR0]);
+          syy += f4 * (r1i + ap[ja + AR0 + 1]);
+          szz += f4 * (r2i + ap[ja + AR0 + 2]);
+          sxy += f4 * (r3i + ap[ja + AR0 + 3]);
+          sxz += f4 * (r4i + ap[ja + AR0 + 4]);
+          syz += f4 * (r5i + ap[ja + AR0 + 5]);
+        }
+        const double tgx = fk * (sxx * dx + sxy * dy + sxz * dz);
+        const double tgy = fk * (sxy * dx + syy * dy + syz * dz);
+        const double tgz = fk * (sxz * dx + syz * dy + szz * dz);
+
+        const double mm = mi * mj;
+        const double fx = mm * tgx, fy = mm * tgy, fz = mm * tgz;
+        fxi += fx;
+        fyi += fy;
+        fzi += fz;
+        cfx[k] = fx;
+        cfy[k] = fy;
+        cfz[k] = fz;
+
+        const double frho = fk * vdotr;
+        const double work = -0.5 * (dvx * tgx + dvy * tgy + dvz * tgz);
+        drhoi += mj * frho;
+        dei += mj * work;
+        dej = mi * work;
+        cdrho[k] = mi * frho;
+
+        // L_i -= V_j (v_i - v_j) (x) grad_i W (and sweep 3 the same with V_i for j)
+        if (STRESS) {
+          const double gx = fk * dx, gy = fk * dy, gz = fk * dz;
+          const double volj = pr[jp + PVOL];
+          const double wx = volj * dvx, wy = volj * dvy, wz = volj * dvz;
+          l0 -= wx * gx;
+          l1 -= wx * gy;
+          l2 -= wx * gz;
+          l3 -= wy * gx;
+          l4 -= wy * gy;
+          l5 -= wy * gz;
+          l6 -= wz * gx;
+          l7 -= wz * gy;
+          l8 -= wz * gz;
+          cvx[k] = voli * dvx;
+          cvy[k] = voli * dvy;
+          cvz[k] = voli * dvz;
+          cgx[k] = gx;
+          cgy[k] = gy;
+          cgz[k] = gz;
+        }
       }
-      const double tgx = fk * (sxx * dx + sxy * dy + sxz * dz);
-      const double tgy = fk * (sxy * dx + syy * dy + syz * dz);
-      const double tgz = fk * (sxz * dx + syz * dy + szz * dz);
-
-      const double mm = mi * mj;
-      const double fx = mm * tgx, fy = mm * tgy, fz = mm * tgz;
-      fxi += fx;
-      fyi += fy;
-      fzi += fz;
-
-      const double frho = fk * vdotr;
-      const double work = -0.5 * (dvx * tgx + dvy * tgy + dvz * tgz);
-      drhoi += mj * frho;
-      dei += mj * work;
-
-      double dej = mi * work;
       if (HEAT) {
-        const double q = conduction_rate(pair_conductivity(ki, pr[jp + PK]), ti - pr[jp + PT], fk, rsq,
-                                         hij, rhoi, rhoj, ve);
+        const double q = conduction_rate(pair_conductivity(ki, pr[jp + PK]), ti - pr[jp + PT], fk,
+                                         rsq, hij, rhoi, rhoj, ve);
         dei += mj * q;
         dej -= mi * q;
       }
-      cfx[k] = fx;
-      cfy[k] = fy;
-      cfz[k] = fz;
-      cdrho[k] = mi * frho;
       cde[k] = dej;
-
-      // L_i -= V_j (v_i - v_j) (x) grad_i W (and sweep 3 the same with V_i for j)
-      if (STRESS) {
-        const double gx = fk * dx, gy = fk * dy, gz = fk * dz;
-        const double volj = pr[jp + PVOL];
-        const double wx = volj * dvx, wy = volj * dvy, wz = volj * dvz;
-        l0 -= wx * gx;
-        l1 -= wx * gy;
-        l2 -= wx * gz;
-        l3 -= wy * gx;
-        l4 -= wy * gy;
-        l5 -= wy * gz;
-        l6 -= wz * gx;
-        l7 -= wz * gy;
-        l8 -= wz * gz;
-        cvx[k] = voli * dvx;
-        cvy[k] = voli * dvy;
-        cvz[k] = voli * dvz;
-        cgx[k] = gx;
-        cgy[k] = gy;
-        cgz[k] = gz;
-      }
     }
 
     // sweep 3
@@ -631,10 +658,12 @@ void PairTriboSPH::eval(int ifrom, int ito, const Accum &acc)
     for (int k = 0; k < n; k++) {
       const int j = js[k];
       if (NEWTON || j < nlocal) {
-        f[3 * j] -= cfx[k];
-        f[3 * j + 1] -= cfy[k];
-        f[3 * j + 2] -= cfz[k];
-        drho[j] += cdrho[k];
+        if (MECH) {
+          f[3 * j] -= cfx[k];
+          f[3 * j + 1] -= cfy[k];
+          f[3 * j + 2] -= cfz[k];
+          drho[j] += cdrho[k];
+        }
         dedt[j] += cde[k];
         if (STRESS) {
           const double wx = cvx[k], wy = cvy[k], wz = cvz[k];
@@ -651,7 +680,7 @@ void PairTriboSPH::eval(int ifrom, int ito, const Accum &acc)
           lj[8] -= wz * gz;
         }
       }
-      if (EVFLAG) {
+      if (EVFLAG && MECH) {
         const double dx = cdx[k], dy = cdy[k], dz = cdz[k];
         const double fx = cfx[k], fy = cfy[k], fz = cfz[k];
         const double vp[6] = {dx * fx, dy * fy, dz * fz, dx * fy, dx * fz, dy * fz};
@@ -785,6 +814,7 @@ void PairTriboSPH::write_restart_settings(FILE *fp)
   fwrite(&stress_flag, sizeof(int), 1, fp);
   fwrite(&conduction_flag, sizeof(int), 1, fp);
   fwrite(&astress, sizeof(double), 1, fp);
+  fwrite(&mech_flag, sizeof(int), 1, fp);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -802,7 +832,9 @@ void PairTriboSPH::read_restart_settings(FILE *fp)
     utils::sfread(FLERR, &stress_flag, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &conduction_flag, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &astress, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &mech_flag, sizeof(int), 1, fp, nullptr, error);
   }
+  MPI_Bcast(&mech_flag, 1, MPI_INT, 0, world);
   MPI_Bcast(&kcut, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&hmode, 1, MPI_INT, 0, world);
   MPI_Bcast(&eta, 1, MPI_DOUBLE, 0, world);

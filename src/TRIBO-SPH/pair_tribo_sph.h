@@ -69,6 +69,7 @@ class PairTriboSPH : public Pair {
   double astress;               // Monaghan's artificial stress factor (0: off)
   int stress_flag;              // deviatoric stress on/off
   int conduction_flag;          // conduction wanted (active only with fix tribo/heat)
+  int mech_flag;                // forces, density and energy rates (off: conduction alone)
 
   // per-type material: reference density, bulk and shear modulus
   double *rho0, *bulk, *shear;
@@ -101,7 +102,7 @@ class PairTriboSPH : public Pair {
   void start_pass();
   void finish_rates();
   void eval_range(int, int, const Accum &);
-  template <int EVFLAG, int STRESS, int HEAT, int NEWTON, int ASTRESS>
+  template <int EVFLAG, int STRESS, int HEAT, int NEWTON, int ASTRESS, int MECH>
   void eval(int, int, const Accum &);
   // one instantiation per combination of switches, chosen by a table (bit 4: evflag,
   // 3: stress, 2: heat, 1: newton, 0: artificial stress)
