@@ -3,21 +3,24 @@
 # 55.575 um slide (examples/friction-iron), with LAMMPS's thermo output and a progress line,
 # then the run's summary (mu, stick-slip spacing, layer temperature rises) and its figures.
 #
-#   ./run-main.sh                 the full slide at dt = 5e-5 us (as the study in doc/results.md)
-#   ./run-main.sh --quick         the first 2 a_CG of the slide (about a minute)
+#   ./run-main.sh                 slider and substrate as rigid bodies with SPH heat conduction
+#                                 inside, dt = 6e-4 us (under a minute; its accuracy against
+#                                 SPH bodies over the whole slide: doc/performance.md)
+#   ./run-main.sh --sph           the bodies as SPH solids, dt = 5e-5 us (as the study in
+#                                 doc/results.md; about 10 minutes on 2 cores)
+#   ./run-main.sh --quick         the first 2 a_CG of the slide
 #   ./run-main.sh --dt 3e-5       another time step (us)
-#   ./run-main.sh --rigid         the bodies as rigid bodies with SPH heat conduction, at
-#                                 dt = 4e-4 us (its error against SPH bodies: doc/results.md)
 # A killed run resumes from its last restart file when started again with the same options;
 # a finished one is not redone (remove its directory to rerun).
-# Output: examples/friction-iron/runs-main[-quick][-rigid]/case2_V50/ (TRIBO_SPH_MAIN_DIR moves it).
+# Output: examples/friction-iron/runs-main[-sph][-quick]/case2_V50/ (TRIBO_SPH_MAIN_DIR moves it).
 set -euo pipefail
 top=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
-quick=() dt=5e-5 mode=() suffix=""
+quick=() dt="" mode=rigid
 while [ $# -gt 0 ]; do
   case "$1" in
     --quick) quick=(--quick) ;;
-    --rigid) mode=(--mode rigid) suffix=-rigid; [ "$dt" = 5e-5 ] && dt=4e-4 ;;
+    --sph) mode=sph ;;
+    --rigid) mode=rigid ;;
     --dt) [ $# -ge 2 ] || { echo "run-main: --dt needs a time step (us)" >&2; exit 2; }
           dt=$2; shift ;;
     -h|--help) sed -n '2,/^set -e/p' "${BASH_SOURCE[0]}" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
@@ -25,10 +28,16 @@ while [ $# -gt 0 ]; do
   esac
   shift
 done
+if [ -z "$dt" ]; then
+  if [ "$mode" = rigid ]; then dt=6e-4; else dt=5e-5; fi
+fi
+suffix=""
+[ "$mode" = sph ] && suffix=-sph
 "$top/tools/setup.sh"
 source "$top/build/env.sh"
 here=$top/examples/friction-iron
-main=${TRIBO_SPH_MAIN_DIR:-$here/runs-main${quick:+-quick}$suffix}
-echo "run-main: Case 2, V = 50 m/s, dt = $dt us${quick:+, quick}${suffix:+, rigid bodies}; output in $main/case2_V50"
-STUDY_DIR=$main "$here/run-study" --only case2_V50 --dt "$dt" --verbose "${quick[@]}" "${mode[@]}"
+main=${TRIBO_SPH_MAIN_DIR:-$here/runs-main$suffix${quick:+-quick}}
+if [ "$mode" = rigid ]; then bodies="rigid bodies"; else bodies="SPH bodies"; fi
+echo "run-main: Case 2, V = 50 m/s, $bodies, dt = $dt us${quick:+, quick}; output in $main/case2_V50"
+STUDY_DIR=$main "$here/run-study" --only case2_V50 --dt "$dt" --verbose "${quick[@]}" --mode "$mode"
 /usr/bin/python3 "$here/analyze.py" --single "$main/case2_V50" --outdir "$main/case2_V50/analysis"

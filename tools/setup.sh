@@ -31,9 +31,12 @@ fi
 prefix=$("$top/tools/build-lammps.sh" "${TRIBO_SPH_LAMMPS:-stable}" | tail -n 1)
 
 build=$top/build
-cmake -S "$top" -B "$build" -G Ninja -D "LAMMPS_ROOT=$prefix" >"$top/build.cmake.log" 2>&1 ||
-  { cat "$top/build.cmake.log"; exit 1; }
-rm -f "$top/build.cmake.log"
+# configure once per LAMMPS: afterwards cmake --build re-runs it where a CMakeLists.txt changed
+if ! grep -qsx "LAMMPS_ROOT:PATH=$prefix" "$build/CMakeCache.txt" || [ ! -f "$build/build.ninja" ]; then
+  cmake -S "$top" -B "$build" -G Ninja -D "LAMMPS_ROOT=$prefix" >"$top/build.cmake.log" 2>&1 ||
+    { cat "$top/build.cmake.log"; exit 1; }
+  rm -f "$top/build.cmake.log"
+fi
 cmake --build "$build" -j "${TRIBO_SPH_JOBS:-$(nproc)}"
 
 cat > "$build/env.sh" <<ENV

@@ -14,31 +14,38 @@ length=${2:-5}
 mkdir -p "$runs"
 launch=(mpirun -np 2)
 [ "$(id -u)" = 0 ] && launch+=(--allow-run-as-root)
-# name kcut hmode dt(us); the first is the reference
+# name kcut hmode dt(us) [mode: sph (default) or rigid, in.friction-iron's -var mode];
+# the first is the reference
 settings="finest-cut4-dt15ps 4 fixed 1.5e-5
-mainjob-cut3-dt50ps 3 fixed 5e-5
+study-cut3-dt50ps 3 fixed 5e-5
 cut1.4 1.4 fixed 5e-5
 cut2.5 2.5 fixed 5e-5
 cut4 4 fixed 5e-5
 h-adaptive 3 adaptive 5e-5
 dt15ps 3 fixed 1.5e-5
 dt30ps 3 fixed 3e-5
-dt70ps 3 fixed 7e-5"
-while read -r name kcut hmode dt; do
+dt70ps 3 fixed 7e-5
+rigid-dt200ps 3 fixed 2e-4 rigid
+rigid-dt400ps 3 fixed 4e-4 rigid
+rigid-dt600ps 3 fixed 6e-4 rigid
+rigid-dt800ps 3 fixed 8e-4 rigid"
+while read -r name kcut hmode dt mode; do
+  mode=${mode:-sph}
   d=$runs/$name
   mkdir -p "$d"
   # keep a complete run only if it had this setting and this length
   if grep -qs "^Loop time" "$d/log.lammps" &&
-     [ "$(cat "$d/setting.txt" 2>/dev/null)" = "$name $kcut $hmode $dt" ] &&
+     [ "$(cat "$d/setting.txt" 2>/dev/null)" = "$name $kcut $hmode $dt $mode" ] &&
      [ "$(cat "$d/length.txt" 2>/dev/null)" = "$length" ]; then
     echo "run-scene-knobs: $name kept from an earlier run"
     continue
   fi
-  echo "$name $kcut $hmode $dt" > "$d/setting.txt"
+  echo "$name $kcut $hmode $dt $mode" > "$d/setting.txt"
   echo "$length" > "$d/length.txt"
   # mpirun reads standard input: keep it off the list of settings
   if (cd "$top/examples/friction-iron" && "${launch[@]}" "$LMP" -in in.friction-iron -var case 2 \
         -var V 50 -var length "$length" -var dt "$dt" -var kcut "$kcut" -var hmode "$hmode" \
+        -var mode "$mode" \
         -var out "$d" -log "$d/log.lammps" -screen none < /dev/null); then
     echo "run-scene-knobs: $name done"
   else

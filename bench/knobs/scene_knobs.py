@@ -5,7 +5,7 @@ rise of each setting against the first (the finest), as a markdown table and a P
     scene_knobs.py RUNS_DIR OUT.md OUT.png
 
 RUNS_DIR holds one directory per setting with mu.dat, temps.dat (in.friction-iron's fix
-ave/time files), log.lammps and setting.txt (name kcut hmode dt); a run that stopped has no
+ave/time files), log.lammps and setting.txt (name kcut hmode dt [mode]); a run that stopped has no
 "Loop time" line in its log and is reported as such."""
 import os
 import re
@@ -21,8 +21,11 @@ def load(path):
 
 
 def read_run(d):
-    name, kcut, hmode, dt = open(os.path.join(d, "setting.txt")).read().split()
-    run = {"name": name, "kcut": float(kcut), "hmode": hmode, "dt": float(dt), "dir": d}
+    fields = open(os.path.join(d, "setting.txt")).read().split()
+    name, kcut, hmode, dt = fields[:4]
+    mode = fields[4] if len(fields) > 4 else "sph"
+    run = {"name": name, "kcut": float(kcut), "hmode": hmode, "dt": float(dt), "dir": d,
+           "mode": mode}
     log = open(os.path.join(d, "log.lammps")).read()
     m = re.search(r"Loop time of ([\d.eE+-]+) on (\d+) procs for (\d+) steps", log)
     run["ok"] = m is not None
@@ -59,12 +62,13 @@ def main(runs_dir, out_md, out_png):
             at_common_end(r, end)
     grid = np.linspace(A_CG, end, 400)
     mu_ref = np.interp(grid, ref["dist"], ref["mu"])
-    lines = ["| setting | cutoff / h | h | dt (ps) | loop s (steps) | cost / main job | mean mu "
+    lines = ["| setting | bodies | cutoff / h | h | dt (ps) | loop s (steps) | cost / study | mean mu "
              "| mu - mu_finest | rms of mu(x) - mu_finest(x) | L4 rise (K) | rise - rise_finest (K) |",
-             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
-    main = next(r for r in runs if r["name"].startswith("mainjob"))
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    main = next(r for r in runs if r["name"].startswith("study"))
     for r in sorted(runs, key=lambda r: (not r["name"].startswith("finest"), r["name"])):
-        head = "| %s | %g | %s | %g |" % (r["name"], r["kcut"], r["hmode"], r["dt"] * 1e6)
+        head = "| %s | %s | %g | %s | %g |" % (r["name"], "SPH" if r["mode"] == "sph" else "rigid",
+                                              r["kcut"], r["hmode"], r["dt"] * 1e6)
         if not r["ok"]:
             lines.append(head + " stopped: %s | | | | | | |" % r["why"].replace("|", "/"))
             continue
@@ -90,7 +94,7 @@ def main(runs_dir, out_md, out_png):
     axes[0].set_ylabel("rms of mu(x) - mu_finest(x)")
     axes[1].set_ylabel("|L4 rise - L4 rise_finest| (K)")
     for ax in axes:
-        ax.set_xlabel("cost / main job settings (loop time)")
+        ax.set_xlabel("cost / the study's settings (loop time)")
         ax.set_xscale("log")
         ax.set_yscale("log")
     fig.suptitle("Scene knobs: Case 2, 50 m/s, first %.1f um; reference: %s" % (end, ref["name"]),
