@@ -25,6 +25,10 @@ top=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 source "$top/build/env.sh"
 rounds=${1:-3}
 nsteps=${2:-50}
+# LAMMPS's speed line in katom-step/s (it switches to Matom-step/s above 1000)
+speed_of() {
+  grep -oE '[0-9.]+ [kM]atom-step/s' <<<"$1" | awk '{print ($2 ~ /^M/) ? $1 * 1000 : $1; exit}'
+}
 cd "$top/bench"
 declare -A runs=(
   [tribo-stress-cond]="in.tribo -var stress elastic -var cond yes"
@@ -64,7 +68,7 @@ if [ "${BENCH_SIDE:-1}" = 1 ]; then
       # (under set -e a failing command substitution would end the script without a word)
       out=$(LAMMPS_PLUGIN_PATH=${plugdir[$name]:-$LAMMPS_PLUGIN_PATH} \
             "$LMP" -in ${runs[$name]} -var nsteps "$nsteps" -log none -echo none 2>&1) || true
-      s=$(grep -oE '[0-9.]+ katom-step/s' <<<"$out" | cut -d' ' -f1) || true
+      s=$(speed_of "$out") || true
       # half-list neighbours per atom from the "Neighs:" line (RHEO's "Ave neighs/atom"
       # counts its full list)
       n=$(awk '/^Neighs:/ {printf "%.1f", $2 / 25215; exit}' <<<"$out")
@@ -125,7 +129,7 @@ measure() {
   fi
   out=$("${launch[@]}" "$LMP" "$@" -log none -echo none 2>&1) || true
   local s m
-  s=$(grep -oE '[0-9.]+ katom-step/s' <<<"$out" | cut -d' ' -f1) || true
+  s=$(speed_of "$out") || true
   m=$(grep -m1 'Per MPI rank memory' <<<"$out" | awk -F= '{split($2, v, "|"); print v[2]}') || true
   [ -n "$s" ] || { echo "run-bench: failed: $*" >&2; tail -5 <<<"$out" >&2; exit 1; }
   awk -v s="$s" -v m="$m" -v np="$np" -v n="$natoms" 'BEGIN {printf "%s %.0f\n", s, m * np * 1048576 / n}'

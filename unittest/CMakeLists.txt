@@ -176,6 +176,8 @@ endfunction()
 
 # the paper's scene, quick variant, on 2 ranks (about 40 s here)
 add_scene_test(test_scene_quick 900)
+# the main job's mode (rigid bodies) against SPH solids on the quick scene, 2 ranks
+add_scene_test(test_scene_rigid 900)
 # the friction-contact scene, quick variant, on 2 ranks (about 12 s here)
 add_scene_test(test_contact_quick 600)
 # a kill while a restart file is written: run-study resumes from the complete one (1 rank)
