@@ -4,7 +4,7 @@
 # then the run's summary (mu, stick-slip spacing, layer temperature rises) and its figures.
 #
 #   ./run-main.sh                 slider and substrate as rigid bodies with SPH heat conduction
-#                                 inside, dt = 6e-4 us (under a minute; its accuracy against
+#                                 inside, dt = 4e-4 us (under a minute; its accuracy against
 #                                 SPH bodies over the whole slide: doc/performance.md)
 #   ./run-main.sh --sph           the bodies as SPH solids, dt = 5e-5 us (as the study in
 #                                 doc/results.md; about 10 minutes on 2 cores)
@@ -29,7 +29,7 @@ while [ $# -gt 0 ]; do
   shift
 done
 if [ -z "$dt" ]; then
-  if [ "$mode" = rigid ]; then dt=6e-4; else dt=5e-5; fi
+  if [ "$mode" = rigid ]; then dt=4e-4; else dt=5e-5; fi
 fi
 suffix=""
 [ "$mode" = sph ] && suffix=-sph

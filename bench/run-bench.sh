@@ -222,7 +222,7 @@ if [ "${BENCH_MAIN:-1}" = 1 ]; then
   TRIBO_SPH_MAIN_DIR=$main "$top/run-main.sh" > "$main/run-main.out" 2>&1 ||
     { echo "run-bench: run-main.sh failed:"; tail -5 "$main/run-main.out"; exit 1; }
   wall=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN {printf "%.1f", b - a}')
-  mode=$(grep -m1 '^run-main:' "$main/run-main.out")
+  mode=$(grep -m1 '^run-main:' "$main/run-main.out"); mode=${mode%%; output in*}
   echo "run-bench: main job $wall s ($mode)"
   # the reference: SPH bodies, cutoff 3h, dt 15 ps, the whole slide (kept when complete)
   ref=${BENCH_MAIN_REF_DIR:-/tmp/tribo-main-reference}
@@ -234,7 +234,11 @@ if [ "${BENCH_MAIN:-1}" = 1 ]; then
        -var V 50 -var dt 1.5e-5 -var out "$ref" -log "$ref/log.lammps" -screen none < /dev/null)
     rm -f "$ref"/snap.*.dump "$ref"/restart.* "$ref"/final.restart
   fi
-  runs=("main job=$main/case2_V50")
+  accruns=("main job=$main/case2_V50")
+  # the study's archived SPH run (doc/results.md: 12 Dec 2026, dt 50 ps)
+  study=$(mktemp -d)
+  tar -xJf "$top"/doc/results/study-*.tar.xz -C "$study"
+  accruns+=("study of doc/results.md (SPH, dt 50 ps; archived run)=$(ls -d "$study"/*/case2_V50)")
   # the other mode of run-main.sh, for comparison (BENCH_MAIN_OTHER=0: not run)
   if [ "${BENCH_MAIN_OTHER:-1}" = 1 ]; then
     other=$(mktemp -d)
@@ -243,10 +247,10 @@ if [ "${BENCH_MAIN:-1}" = 1 ]; then
     TRIBO_SPH_MAIN_DIR=$other "$top/run-main.sh" "$flag" > "$other/run-main.out" 2>&1 ||
       { echo "run-bench: run-main.sh $flag failed:"; tail -5 "$other/run-main.out"; exit 1; }
     owall=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN {printf "%.1f", b - a}')
-    omode=$(grep -m1 '^run-main:' "$other/run-main.out")
-    runs+=("run-main.sh $flag=$other/case2_V50")
+    omode=$(grep -m1 '^run-main:' "$other/run-main.out"); omode=${omode%%; output in*}
+    accruns+=("run-main.sh $flag=$other/case2_V50")
   fi
-  /usr/bin/python3 "$top/bench/main_job_accuracy.py" "$main/accuracy.md" "$ref" "${runs[@]}"
+  /usr/bin/python3 "$top/bench/main_job_accuracy.py" "$main/accuracy.md" "$ref" "${accruns[@]}"
   {
     echo
     echo "## The main job (README command 1), measured by this script"
@@ -264,7 +268,7 @@ if [ "${BENCH_MAIN:-1}" = 1 ]; then
     echo
     cat "$main/accuracy.md"
   } >> "$top/doc/performance.md"
-  rm -rf "$main" "${other:-}"
+  rm -rf "$main" "${other:-}" "$study"
 fi
 if [ -f "$top/bench/performance-notes.md" ]; then
   { echo; cat "$top/bench/performance-notes.md"; } >> "$top/doc/performance.md"

@@ -1,13 +1,13 @@
 #!/usr/bin/python3
 """The main job's mode (in.friction-iron -var mode rigid: slider and substrate as rigid bodies,
-pair tribo/sph mechanics no, dt 0.6 ns) against SPH solids (dt 50 ps) on the quick scene (the
+pair tribo/sph mechanics no, dt 0.4 ns) against SPH solids (dt 50 ps) on the quick scene (the
 first 2 a_CG), both on 2 MPI ranks with the slip friction-heat rule (under the default work
 rule the friction heat of this scene is tiny and of either sign, doc/results.md).
 usage: test_scene_rigid.py <lmp> <plugin dir> <potentials dir>
 
 Checks: the substrate does not move and the slider moves as a whole (every slider particle
 keeps its offset from the first); mu(x) of the two runs within 3 % of its rms of each other
-(measured 15 Dec 2026: 0.020 against a signal rms of 1.42, 1.4 %); the friction heat (fix tribo/heat's running total) within
+(measured 15 Dec 2026: 0.013 against a signal rms of 1.42, 0.9 %); the friction heat (fix tribo/heat's running total) within
 5 %; the L4 rise within 5 % (over the quick scene's 34 ns the conduction out of L4, which
 mode rigid leaves to pair tribo/sph mechanics no, is a large part of it: the diffusion time
 over one layer is about 30 ns) and L4 the hottest layer in both."""
@@ -42,7 +42,7 @@ def friction_heat(log):
 
 runs = {}
 with tempfile.TemporaryDirectory() as tmp:
-    for mode, dt in (("rigid", "6e-4"), ("sph", "5e-5")):
+    for mode, dt in (("rigid", "4e-4"), ("sph", "5e-5")):
         out = os.path.join(tmp, mode)
         rc, log = run_scene(lmp, plugindir, potentials, out, nprocs=2, quick=1, rule="slip",
                             mode=mode, dt=dt)
