@@ -9,6 +9,7 @@
 #include "gtest/gtest.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -192,7 +193,7 @@ TEST(Compaction, KeepsTheNeighboursInsideTheSupportInOrder)
   for (int jnum : {0, 1, 7, 8, 9, 64, 299}) {
     std::vector<int> jlist(jnum);
     for (int jj = 0; jj < jnum; jj++) jlist[jj] = (jj + 1) | ((jj % 3) << 30);
-    const int cap = jnum + COMPACT_PAD;
+    const int cap = std::max(jnum, 1);
     std::vector<int> js(cap);
     std::vector<double> c(5 * cap);
     const Compacted out = {js.data(), &c[0], &c[cap], &c[2 * cap], &c[3 * cap], &c[4 * cap]};

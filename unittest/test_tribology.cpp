@@ -609,13 +609,16 @@ TEST_F(SlideTest, RunningTotalsContinuousAcrossRunsAndRestart)
                          "thermal energy"};
   // the running totals (0-4) bit for bit on one rank; the sums over the atoms of the state
   // (5, 6), and on several ranks the totals too, to round-off: a run's setup exchanges and
-  // sorts the atoms and rebuilds the neighbour lists, which changes the order of the sums
-  // (the jumps before the fix were 1e-10 to 2e-7 relative)
+  // rebuilds the neighbour lists, which changes the order of the sums (the jumps before the
+  // fix were 1e-10 to 2e-7 relative).  LAMMPS's atom sort is off: the setup of a run sorts
+  // the atoms, which reorders the pair sums and so the forces in their last bits; whether
+  // that reaches a total's last digit is luck (it did for the substrate's damping with the
+  // three-sweep pair pass of pair tribo/sph, by 1 ulp, and not before)
   int nprocs;
   MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
   const size_t ntotals = (nprocs == 1) ? 5 : 0;
   scene();
-  cmds({"thermo_style custom step", "thermo 0", "run 0 post no",
+  cmds({"atom_modify sort 0 0.0", "thermo_style custom step", "thermo 0", "run 0 post no",
         "run " + std::to_string(nsteps) + " post no"});
   const auto ref = totals();
   close();
@@ -633,7 +636,7 @@ TEST_F(SlideTest, RunningTotalsContinuousAcrossRunsAndRestart)
 
   open();
   scene();
-  cmds({"thermo_style custom step", "thermo 0", "run 0 post no",
+  cmds({"atom_modify sort 0 0.0", "thermo_style custom step", "thermo 0", "run 0 post no",
         "run " + std::to_string(nsteps / 2) + " post no",
         "run " + std::to_string(nsteps / 2) + " post no"});
   compare(totals(), "two runs");
@@ -643,11 +646,11 @@ TEST_F(SlideTest, RunningTotalsContinuousAcrossRunsAndRestart)
 
   open();
   scene();
-  cmds({"thermo_style custom step", "thermo 0", "run 0 post no",
+  cmds({"atom_modify sort 0 0.0", "thermo_style custom step", "thermo 0", "run 0 post no",
         "run " + std::to_string(nsteps / 2) + " post no", "write_restart totals.restart"});
   close();
   open();
-  cmd("read_restart totals.restart");
+  cmds({"read_restart totals.restart", "atom_modify sort 0 0.0"});
   coeffs();
   cmds({"fix sph all tribo/sph", "fix heat all tribo/heat Fe.thermal",
         "fix drive slider tribo/pt k 5000 v 50", "fix hold L1 tribo/pt k 5000",

@@ -528,9 +528,8 @@ void PairTriboSPH::eval(int ifrom, int ito, const Accum &acc)
   int **firstneigh = list->firstneigh;
 
   // the pair scratch of this call (a thread's own in the OPENMP variant), a column per value
-  int cap = 0;
+  int cap = 1;
   for (int ii = ifrom; ii < ito; ii++) cap = MAX(cap, numneigh[ilist[ii]]);
-  cap += COMPACT_PAD;
   std::vector<int> jidx(cap);
   std::vector<double> scratch((size_t) NCOL * cap);
   int *const js = jidx.data();

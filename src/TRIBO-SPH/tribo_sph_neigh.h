@@ -17,12 +17,11 @@
 namespace LAMMPS_NS {
 namespace TriboSPH {
 
-// where the compacted neighbours go; each array needs room for jnum + COMPACT_PAD entries
+// where the compacted neighbours go; each array needs room for jnum entries
 struct Compacted {
   int *j;
   double *dx, *dy, *dz, *rsq, *h;
 };
-static constexpr int COMPACT_PAD = 8;
 
 // x: positions (3 per atom); h: smoothing lengths with stride hstride; mask: NEIGHMASK.
 // Returns the number of neighbours inside the support.
