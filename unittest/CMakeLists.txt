@@ -118,6 +118,7 @@ add_tribo_test(test_pair_tribo_sph RANKS 1 2 SOURCES test_pair_tribo_sph.cpp)
 add_tribo_test(test_fix_tribo_sph RANKS 1 2 SOURCES test_fix_tribo_sph.cpp)
 add_tribo_test(test_fix_tribo_heat RANKS 1 2 SOURCES test_fix_tribo_heat.cpp)
 add_tribo_test(test_bad_input SOURCES test_bad_input.cpp)
+add_tribo_test(test_hostile_input RANKS 1 2 SOURCES test_hostile_input.cpp)
 
 # one ctest per YAML file; regenerate a file's references with: test_yaml_styles -g file.yaml
 file(GLOB STYLE_YAMLS ${CMAKE_CURRENT_SOURCE_DIR}/force-styles/*.yaml)

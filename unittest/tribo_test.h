@@ -13,7 +13,9 @@
 
 #include <mpi.h>
 #include <cstdlib>
+#include <fstream>
 #include <functional>
+#include <iterator>
 #include <regex>
 #include <string>
 #include <vector>
@@ -100,6 +102,20 @@ class LammpsTest : public ::testing::Test {
   double mass_of(int i) const
   {
     return lmp->atom->rmass ? lmp->atom->rmass[i] : lmp->atom->mass[lmp->atom->type[i]];
+  }
+  // what LAMMPS writes to its log file (messages and warnings) while the commands run; the
+  // log is rank 0's, so other ranks get an empty string
+  std::string logged(const std::vector<std::string> &lines)
+  {
+    const std::string file = "tribotest_logged.txt";
+    cmd("log " + file);
+    cmds(lines);
+    cmd("log none");
+    int me;
+    MPI_Comm_rank(MPI_COMM_WORLD, &me);
+    if (me != 0) return "";
+    std::ifstream in(file);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   }
 };
 

@@ -26,7 +26,8 @@ using namespace FixConst;
 /* ---------------------------------------------------------------------- */
 
 FixTriboDamp::FixTriboDamp(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), gamma(0.0), vdis{0.0, 0.0, 0.0}, heat_flag(0), fix_sph(nullptr)
+    Fix(lmp, narg, arg), gamma(0.0), vdis{0.0, 0.0, 0.0}, ilevel_respa(-1), heat_flag(0),
+    fix_sph(nullptr)
 {
   if (narg < 4) utils::missing_cmd_args(FLERR, "fix tribo/damp", error);
   gamma = utils::numeric(FLERR, arg[3], false, lmp);
@@ -57,13 +58,15 @@ FixTriboDamp::FixTriboDamp(LAMMPS *lmp, int narg, char **arg) :
 
 int FixTriboDamp::setmask()
 {
-  return POST_FORCE;
+  return POST_FORCE | POST_FORCE_RESPA;
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixTriboDamp::init()
 {
+  TriboSPH::require_timestep(lmp, "Fix tribo/damp");
+  ilevel_respa = TriboSPH::outer_respa_level(lmp);
   fix_sph = nullptr;
   if (!heat_flag) return;
   auto sphfixes = modify->get_fix_by_style("^tribo/sph$");
@@ -77,7 +80,16 @@ void FixTriboDamp::init()
 
 void FixTriboDamp::setup(int vflag)
 {
-  post_force(vflag);
+  TriboSPH::setup_post_force(lmp, this, vflag, ilevel_respa);
+}
+
+/* ----------------------------------------------------------------------
+   r-RESPA: the damping acts at the outermost level, once per step
+------------------------------------------------------------------------- */
+
+void FixTriboDamp::post_force_respa(int vflag, int ilevel, int /*iloop*/)
+{
+  if (ilevel == ilevel_respa) post_force(vflag);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -24,6 +24,7 @@ class FixTriboDamp : public Fix {
   void init() override;
   void setup(int) override;
   void post_force(int) override;
+  void post_force_respa(int, int, int) override;
   double compute_scalar() override;
   double compute_vector(int) override;
   void write_restart(FILE *) override;
@@ -32,6 +33,7 @@ class FixTriboDamp : public Fix {
  protected:
   double gamma, vdis[3];
   TriboSPH::RunningTotal removed;    // energy the damping force removed
+  int ilevel_respa;    // r-RESPA: the outermost level, where the damping acts once per step
   int heat_flag;       // book the dissipated power as heat (into fix tribo/sph's u and T)
   TriboSPH::RunningTotal booked;     // heat booked
   class FixTriboSPH *fix_sph;

@@ -92,7 +92,7 @@ FixTriboHeat::FixTriboHeat(LAMMPS *lmp, int narg, char **arg) :
 FixTriboHeat::~FixTriboHeat()
 {
   if (fix_sph) fix_sph->detach(this);
-  props.release(lmp);
+  props.release(lmp, "Fix tribo/heat");
 }
 
 /* ----------------------------------------------------------------------
@@ -122,6 +122,7 @@ int FixTriboHeat::setmask()
 
 void FixTriboHeat::init()
 {
+  TriboSPH::require_timestep(lmp, "Fix tribo/heat");
   idtemp0 = TriboSPH::custom_index(lmp, "tribo_dtemp_prev", 0);
   auto sphfixes = modify->get_fix_by_style("^tribo/sph$");
   if (sphfixes.empty()) error->all(FLERR, "Fix tribo/heat needs fix tribo/sph");

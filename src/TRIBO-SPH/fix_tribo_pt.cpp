@@ -26,14 +26,18 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
+// the restart layout: a negative marker, then the state, then the mode (com, v, dir)
+static constexpr double RESTART_LAYOUT = -2.0;
+static constexpr int RESTART_SIZE = 14;
+
 /* ---------------------------------------------------------------------- */
 
 FixTriboPT::FixTriboPT(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), kspring(-1.0), speed(0.0), dir{1.0, 0.0, 0.0}, tbase(0.0),
     stepbase(update->ntimestep), dtbase(update->dt),
     espring_local(0.0), fsum_local{0.0, 0.0, 0.0}, work(0.0), power_prev(0.0), on{1, 1, 1},
-    com(0), masstotal(0.0), xcm0{0.0, 0.0, 0.0}, ianchor(-1), nmax(0), fspr(nullptr),
-    fix_sph(nullptr)
+    com(0), masstotal(0.0), xcm0{0.0, 0.0, 0.0}, ianchor(-1), nmax(0), ilevel_respa(-1),
+    fspr(nullptr), fix_sph(nullptr)
 {
   double kv = -1.0;
   int iarg = 3;
@@ -110,7 +114,14 @@ FixTriboPT::~FixTriboPT()
 {
   if (fix_sph) fix_sph->detach(this);
   memory->destroy(fspr);
-  props.release(lmp);
+  // anchors that stay defined (see PropertyFixes::release) are marked unset, so that a drive
+  // defined again with this ID starts from the atoms' positions then, as a new one does
+  if (props.release(lmp, "Fix tribo/pt")) {
+    int flag, cols;
+    const int index = atom->find_custom(anchorname.c_str(), flag, cols);
+    if (index >= 0 && flag == 1 && cols == 4)
+      for (int i = 0; i < atom->nlocal; i++) atom->darray[index][i][3] = 0.0;
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -119,12 +130,10 @@ FixTriboPT::~FixTriboPT()
 
 void FixTriboPT::post_constructor()
 {
+  require_atoms();
   // one spring on the centre of mass: its anchor is the group's centre of mass now (a
   // restart file restores it after this)
   if (com) {
-    masstotal = group->mass(igroup);
-    if (masstotal <= 0.0)
-      error->all(FLERR, "Fix tribo/pt com yes: group {} has no mass", group->names[igroup]);
     group->xcm(igroup, masstotal, xcm0);
     return;
   }
@@ -143,7 +152,22 @@ void FixTriboPT::post_constructor()
 
 int FixTriboPT::setmask()
 {
-  return POST_FORCE;
+  return POST_FORCE | POST_FORCE_RESPA;
+}
+
+/* ----------------------------------------------------------------------
+   a drive on no atoms (an empty group, or one emptied by delete_atoms) pulls nothing: its
+   centre-of-mass spring would report the energy of an anchor that no atom follows
+------------------------------------------------------------------------- */
+
+void FixTriboPT::require_atoms()
+{
+  if (group->count(igroup) == 0)
+    error->all(FLERR, "Fix tribo/pt {}: group {} has no atoms; a drive needs atoms to pull", id,
+               group->names[igroup]);
+  masstotal = group->mass(igroup);
+  if (com && !(masstotal > 0.0))
+    error->all(FLERR, "Fix tribo/pt {} com yes: group {} has no mass", id, group->names[igroup]);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -176,12 +200,12 @@ void FixTriboPT::reset_dt()
 
 void FixTriboPT::init()
 {
+  TriboSPH::require_timestep(lmp, "Fix tribo/pt");
+  require_atoms();
   // a timestep command before the first run calls no reset_dt()
   rebase();
-  if (com)
-    masstotal = group->mass(igroup);
-  else
-    ianchor = TriboSPH::custom_index(lmp, anchorname.c_str(), 4);
+  if (!com) ianchor = TriboSPH::custom_index(lmp, anchorname.c_str(), 4);
+  ilevel_respa = TriboSPH::outer_respa_level(lmp);
   // compute tribo/friction finds the drives through fix tribo/sph, where there is one
   auto sphfixes = modify->get_fix_by_style("^tribo/sph$");
   fix_sph = sphfixes.empty() ? nullptr : dynamic_cast<FixTriboSPH *>(sphfixes[0]);
@@ -192,7 +216,16 @@ void FixTriboPT::init()
 
 void FixTriboPT::setup(int vflag)
 {
-  post_force(vflag);
+  TriboSPH::setup_post_force(lmp, this, vflag, ilevel_respa);
+}
+
+/* ----------------------------------------------------------------------
+   r-RESPA: the drive acts at the outermost level, once per step, like a force of the pair
+------------------------------------------------------------------------- */
+
+void FixTriboPT::post_force_respa(int vflag, int ilevel, int /*iloop*/)
+{
+  if (ilevel == ilevel_respa) post_force(vflag);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -295,23 +328,51 @@ double FixTriboPT::compute_vector(int n)
 void FixTriboPT::write_restart(FILE *fp)
 {
   if (comm->me == 0) {
-    const double list[8] = {tbase, (double) stepbase, dtbase, work, power_prev,
-                            xcm0[0], xcm0[1], xcm0[2]};
+    // the drive's mode and path go with its state, so that a fix defined with other keywords
+    // does not read them as its own (RESTART_LAYOUT first: older files start with tbase >= 0)
+    const double list[RESTART_SIZE] = {RESTART_LAYOUT, tbase, (double) stepbase, dtbase, work,
+                                       power_prev, xcm0[0], xcm0[1], xcm0[2], (double) com,
+                                       speed, dir[0], dir[1], dir[2]};
     const int size = sizeof(list);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 8, fp);
+    fwrite(list, sizeof(double), RESTART_SIZE, fp);
   }
 }
 
 void FixTriboPT::restart(char *buf)
 {
   const auto *list = (double *) buf;
-  tbase = list[0];
-  stepbase = (bigint) list[1];
-  dtbase = list[2];
-  work = list[3];
-  power_prev = list[4];
-  for (int k = 0; k < 3; k++) xcm0[k] = list[5 + k];
+  const bool old_layout = list[0] >= 0.0;
+  if (old_layout) {
+    // a file of the layout before 18 Dec 2026: the state without the mode
+    if (comm->me == 0)
+      error->warning(FLERR, "Fix tribo/pt {}: the restart file holds no drive mode (an older "
+                            "layout); make sure com, v and dir are those it was written with", id);
+  } else {
+    const int com_file = (int) list[9];
+    const double speed_file = list[10];
+    const double dir_file[3] = {list[11], list[12], list[13]};
+    if (com_file != com)
+      error->all(FLERR, "Fix tribo/pt {}: the restart file holds a drive with com {} but this fix "
+                        "has com {}; its anchors would be read as the other kind. Define the fix "
+                        "with the keywords it was written with, or define a new drive under "
+                        "another ID", id, com_file ? "yes" : "no", com ? "yes" : "no");
+    auto differs = [](double a, double b) { return fabs(a - b) > 1.0e-12 * MAX(fabs(a), fabs(b)); };
+    if (differs(speed_file, speed) || differs(dir_file[0], dir[0]) ||
+        differs(dir_file[1], dir[1]) || differs(dir_file[2], dir[2]))
+      error->all(FLERR, "Fix tribo/pt {}: the restart file holds a drive whose anchors move at v "
+                        "{} along ({}, {}, {}), but this fix has v {} along ({}, {}, {}); the "
+                        "anchors would jump. Define the fix with the v and dir it was written "
+                        "with, or define a new drive under another ID", id, speed_file,
+                 dir_file[0], dir_file[1], dir_file[2], speed, dir[0], dir[1], dir[2]);
+  }
+  const double *state = old_layout ? list : list + 1;
+  tbase = state[0];
+  stepbase = (bigint) state[1];
+  dtbase = state[2];
+  work = state[3];
+  power_prev = state[4];
+  for (int k = 0; k < 3; k++) xcm0[k] = state[5 + k];
 }
 
 /* ---------------------------------------------------------------------- */

@@ -28,6 +28,7 @@ class FixTriboPT : public Fix {
   void init() override;
   void setup(int) override;
   void post_force(int) override;
+  void post_force_respa(int, int, int) override;
   void reset_dt() override;
   double compute_scalar() override;
   double compute_vector(int) override;
@@ -49,6 +50,7 @@ class FixTriboPT : public Fix {
   int com;               // one spring on the group's centre of mass
   double masstotal, xcm0[3];
   int ianchor, nmax;
+  int ilevel_respa;      // r-RESPA: the outermost level, where the drive acts once per step
   double **fspr;
   std::string propid, anchorname;
   TriboSPH::PropertyFixes props;
@@ -56,6 +58,7 @@ class FixTriboPT : public Fix {
 
   double elapsed() const;
   void rebase();
+  void require_atoms();
 };
 
 }    // namespace LAMMPS_NS

@@ -96,7 +96,7 @@ FixTriboSPH::~FixTriboSPH()
   if (iface) iface->release_hub();
   if (heat) heat->release_hub();
   for (auto *pt : ptfixes) pt->release_hub();
-  props.release(lmp);
+  props.release(lmp, "Fix tribo/sph");
   delete[] extlist;    // the base class does not free it
   memory->destroy(drho);
   memory->destroy(dedt);
@@ -175,6 +175,7 @@ void FixTriboSPH::init()
     error->all(FLERR, "Fix tribo/sph does not support run_style {}: its predictor-corrector "
                       "needs every force at every step; use run_style verlet",
                update->integrate_style);
+  TriboSPH::require_timestep(lmp, "Fix tribo/sph");
   find_state();
   if (!sph && evolve)
     error->all(FLERR, "Fix tribo/sph needs pair style tribo/sph (alone or in a hybrid) to "
@@ -289,9 +290,15 @@ void FixTriboSPH::setup(int /*vflag*/)
     set_timestep(dtcfl);
     dtcfl = cfl_estimate();
   }
-  if (comm->me == 0 && dtcfl >= 1.0e300) {
-    utils::logmesg(lmp, "Fix tribo/sph: no atoms to integrate in group {}; no CFL estimate\n",
-                   group->names[igroup]);
+  if (dtcfl >= 1.0e300) {
+    const bigint natoms = group->count(igroup);
+    if (comm->me == 0 && natoms == 0)
+      utils::logmesg(lmp, "Fix tribo/sph: no atoms in group {}; no CFL estimate\n",
+                     group->names[igroup]);
+    else if (comm->me == 0)
+      utils::logmesg(lmp, "Fix tribo/sph: no time-step limit applies to the {} atoms of group {} "
+                          "(no SPH forces act on them and no heat is conducted): no CFL "
+                          "estimate, reported as 1e300\n", natoms, group->names[igroup]);
   } else if (comm->me == 0) {
     utils::logmesg(lmp, "Fix tribo/sph: CFL estimate of the stable time step {:.6g} (courant {}), "
                         "time step {:.6g}\n", dtcfl, courant, update->dt);
@@ -455,9 +462,10 @@ double FixTriboSPH::cfl_estimate_local()
 {
   double dtmin = 1.0e300;
   if (heat) dtmin = heat->dt_estimate_local();
-  // the acoustic limit only where density and stress evolve (with state no the bodies are
-  // rigid: no sound travels in them)
-  if (!sph || !evolve) return dtmin;
+  // the acoustic limit wherever the pair computes SPH forces, also with state no: the
+  // pressure and stress of the frozen state still push the atoms (mechanics no: conduction
+  // alone, in bodies that another fix moves as a whole)
+  if (!sph || !sph->mechanics_on()) return dtmin;
   double **v = atom->v;
   const int *mask = atom->mask;
   const int *type = atom->type;

@@ -39,7 +39,7 @@ using TriboSPH::atom_mass;
 PairTriboInterface::PairTriboInterface(LAMMPS *lmp) :
     Pair(lmp), heat_rule(HEAT_WORK), conduction_flag(0), dash_n(0.0), dash_t(0.0), kx(nullptr), ky(nullptr), kz(nullptr),
     r0(nullptr), cut(nullptr), nmax(0), fint(nullptr), qint(nullptr), ncontact(nullptr),
-    cond_on(0), fix_sph(nullptr)
+    cond_on(0), dash_dtmax(1.0e300), fix_sph(nullptr)
 {
   restartinfo = 1;
   writedata = 1;
@@ -281,6 +281,7 @@ void PairTriboInterface::compute(int eflag, int vflag)
     default: power = eval<1, 1, HEAT_NONE, 1>(); break;
   }
   if (force->newton_pair) comm->reverse_comm(this);
+  if (update->setupflag && (dash_n > 0.0 || dash_t > 0.0)) check_dashpot_step();
   if (fix_sph) {
     double *q = fix_sph->heat_power();
     for (int i = 0; i < atom->nlocal; i++) q[i] += qint[i];
@@ -293,6 +294,33 @@ void PairTriboInterface::compute(int eflag, int vflag)
   // compute pair sums pvector over the ranks
   pvector[0] = power;
   pvector[1] = (comm->me == 0) ? qtotal.total : 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   the dashpot is an explicit damping: dv/dt = -M^-1 C v, with C summing c (the larger of cn
+   and ct) over each atom's contacts.  Its largest rate is at most 2 c n_i / m_i (Gershgorin,
+   n_i contacts of atom i), and fix tribo/sph's predictor-corrector damps a rate lambda
+   stably for lambda dt < 1 (fix nve: 2).  Checked at the setup of each run, from the contacts
+   of that moment: a warning that names the dashpot where the time step exceeds the limit
+------------------------------------------------------------------------- */
+
+void PairTriboInterface::check_dashpot_step()
+{
+  const double c = MAX(dash_n, dash_t);
+  double mine = 0.0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (ncontact[i] > 0.0) mine = MAX(mine, 2.0 * c * ncontact[i] / atom_mass(atom, i));
+  double rate;
+  MPI_Allreduce(&mine, &rate, 1, MPI_DOUBLE, MPI_MAX, world);
+  dash_dtmax = (rate > 0.0) ? 1.0 / rate : 1.0e300;
+  if (comm->me != 0 || rate == 0.0) return;
+  utils::logmesg(lmp, "Pair style tribo/interface: dashpot {} {} limits the time step to about "
+                      "{:.6g} (time step {:.6g})\n", dash_n, dash_t, dash_dtmax, update->dt);
+  if (update->dt > dash_dtmax)
+    error->warning(FLERR, "Pair style tribo/interface: time step {:.6g} exceeds the stability "
+                          "limit {:.6g} of the dashpot {} {}; lower the dashpot below {:.6g} or "
+                          "the time step below {:.6g}", update->dt, dash_dtmax, dash_n, dash_t,
+                   c * dash_dtmax / update->dt, dash_dtmax);
 }
 
 /* ----------------------------------------------------------------------
@@ -556,6 +584,7 @@ void *PairTriboInterface::extract(const char *name, int &dim)
   if (strcmp(name, "r0") == 0) return (void *) r0;
   dim = 0;
   if (strcmp(name, "friction_heat") == 0) return (void *) &qtotal.total;
+  if (strcmp(name, "dashpot_dt_limit") == 0) return (void *) &dash_dtmax;
   return nullptr;
 }
 

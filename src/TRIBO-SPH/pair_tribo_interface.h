@@ -64,12 +64,14 @@ class PairTriboInterface : public Pair {
   TriboSPH::RunningTotal qtotal;    // friction heat so far (all ranks)
 
   int cond_on;
+  double dash_dtmax;       // the dashpot's stable time step at the last setup (1e300: none)
   FixTriboSPH *fix_sph;    // where the heat goes (optional without contact conduction)
 
   void allocate();
   void grow_scratch();
   template <int EVFLAG, int NEWTON, int RULE, int COND> double eval();
   void require_conduction_partners(int) const;
+  void check_dashpot_step();
 };
 
 }    // namespace LAMMPS_NS

@@ -52,6 +52,7 @@ PairTriboSPH::PairTriboSPH(LAMMPS *lmp) :
   hmode = HFIXED;
   eta = 1.2;
   hgrow = 1.1;
+  boxmax_seen = 0.0;
   visc_a = visc_b = 0.1;
   eps = 0.01;
   astress = 0.0;
@@ -251,6 +252,13 @@ void PairTriboSPH::init_style()
   fix_sph = dynamic_cast<FixTriboSPH *>(sphfixes[0]);
   fix_sph->attach(this);
 
+  // conduction alone needs the temperatures and conductivities of fix tribo/heat; without it
+  // this pair would compute nothing
+  if (!mech_flag && modify->get_fix_by_style("^tribo/heat$").empty())
+    error->all(FLERR, "Pair style tribo/sph mechanics no conducts heat only, which needs fix "
+                      "tribo/heat (the temperatures and the conductivity); define fix tribo/heat, "
+                      "or leave the style out");
+
   if (domain->dimension != 3)
     error->all(FLERR, "Pair style tribo/sph needs a 3d simulation: its kernel and smoothing "
                       "length are the 3d forms");
@@ -271,16 +279,19 @@ void PairTriboSPH::init_style()
   } else {
     for (int t = 1; t <= ntypes; t++) mmax[t] = atom->mass[t];
   }
+  // room for h to grow beyond the box only fills the communication buffers.  The bound is the
+  // largest box extent this pair has seen (kept in restart files), so that a scene accepted
+  // once stays accepted while a shrink-wrapped box shrinks
+  boxmax_seen = MAX(boxmax_seen, MAX(domain->xprd, MAX(domain->yprd, domain->zprd)));
   for (int t = 1; t <= ntypes; t++) {
     if (!matflag[t]) continue;
     const double h0 = (mmax[t] > 0.0) ? smoothing_length(mmax[t], rho0[t], eta) : 0.0;
     hcut[t] = h0 * ((hmode == HADAPTIVE) ? hgrow : 1.0);
-    // room for h to grow beyond the box only fills the communication buffers
-    const double boxmax = MAX(domain->xprd, MAX(domain->yprd, domain->zprd));
-    if (hmode == HADAPTIVE && kcut * hcut[t] > MAX(boxmax, kcut * h0))
+    if (hmode == HADAPTIVE && kcut * hcut[t] > MAX(boxmax_seen, kcut * h0))
       error->all(FLERR, "Pair style tribo/sph hmax {} lets the neighbour cutoff of type {} grow "
                         "to {:.6g}, beyond the largest box extent {:.6g}; lower hmax to at most "
-                        "{:.6g}", hgrow, t, kcut * hcut[t], boxmax, MAX(1.0, boxmax / (kcut * h0)));
+                        "{:.6g}", hgrow, t, kcut * hcut[t], boxmax_seen,
+                 MAX(1.0, boxmax_seen / (kcut * h0)));
   }
 
   neighbor->add_request(this);
@@ -814,6 +825,7 @@ void PairTriboSPH::write_restart_settings(FILE *fp)
   fwrite(&conduction_flag, sizeof(int), 1, fp);
   fwrite(&astress, sizeof(double), 1, fp);
   fwrite(&mech_flag, sizeof(int), 1, fp);
+  fwrite(&boxmax_seen, sizeof(double), 1, fp);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -832,7 +844,9 @@ void PairTriboSPH::read_restart_settings(FILE *fp)
     utils::sfread(FLERR, &conduction_flag, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &astress, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, &mech_flag, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &boxmax_seen, sizeof(double), 1, fp, nullptr, error);
   }
+  MPI_Bcast(&boxmax_seen, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&mech_flag, 1, MPI_INT, 0, world);
   MPI_Bcast(&kcut, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&hmode, 1, MPI_INT, 0, world);

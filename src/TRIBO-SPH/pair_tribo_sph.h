@@ -42,6 +42,8 @@ class PairTriboSPH : public Pair {
   double memory_usage() override;
 
   bool stress_on() const { return stress_flag != 0; }
+  // forces, density and stress rates computed (mechanics yes), or conduction alone
+  bool mechanics_on() const { return mech_flag != 0; }
   // conduction asked for (it acts where fix tribo/heat is attached to fix tribo/sph)
   bool conduction_wanted() const { return conduction_flag != 0; }
   void release_hub() { fix_sph = nullptr; }
@@ -65,6 +67,7 @@ class PairTriboSPH : public Pair {
   int hmode;                    // fixed or adaptive smoothing length
   double eta;                   // h = eta (m/rho)^{1/3}
   double hgrow;                 // adaptive h may grow to hgrow * h(rho0) before the cutoff is hit
+  double boxmax_seen;           // largest box extent at any init: the bound of hgrow's cutoff
   double visc_a, visc_b, eps;    // Monaghan viscosity and the r^2 regulariser
   double astress;               // Monaghan's artificial stress factor (0: off)
   int stress_flag;              // deviatoric stress on/off

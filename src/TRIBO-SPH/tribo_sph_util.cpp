@@ -6,11 +6,14 @@
 #include "tribo_sph_util.h"
 
 #include "comm.h"
+#include "compute.h"
 #include "error.h"
 #include "fix.h"
 #include "memory.h"
 #include "modify.h"
+#include "respa.h"
 #include "tokenizer.h"
+#include "update.h"
 
 #include <cstring>
 #include <mpi.h>
@@ -35,6 +38,32 @@ void TriboSPH::check_atoms(LAMMPS *lmp, const char *file, int line, bool bad, ta
   if (lmp->comm->me == lowest.rank) what.copy(text.data(), len);
   MPI_Bcast(text.data(), len, MPI_CHAR, lowest.rank, lmp->world);
   lmp->error->all(file, line, std::string(text.data()));
+}
+
+void TriboSPH::require_timestep(LAMMPS *lmp, const char *style)
+{
+  const double dt = lmp->update->dt;
+  if (!(dt > 0.0))
+    lmp->error->all(FLERR, "{} needs a time step > 0 (time runs forward), got {}; set it with "
+                           "the timestep command", style, dt);
+}
+
+int TriboSPH::outer_respa_level(LAMMPS *lmp)
+{
+  if (!utils::strmatch(lmp->update->integrate_style, "^respa")) return -1;
+  return dynamic_cast<Respa *>(lmp->update->integrate)->nlevels - 1;
+}
+
+void TriboSPH::setup_post_force(LAMMPS *lmp, Fix *fix, int vflag, int ilevel)
+{
+  if (ilevel < 0) {
+    fix->post_force(vflag);
+    return;
+  }
+  auto *respa = dynamic_cast<Respa *>(lmp->update->integrate);
+  respa->copy_flevel_f(ilevel);
+  fix->post_force_respa(vflag, ilevel, 0);
+  respa->copy_f_flevel(ilevel);
 }
 
 int TriboSPH::custom_index(LAMMPS *lmp, const char *name, int ncols)
@@ -128,10 +157,31 @@ void TriboSPH::PropertyFixes::ensure(LAMMPS *lmp, const std::string &style,
                   style, fixid, fixid, layouts[0]);
 }
 
-void TriboSPH::PropertyFixes::release(LAMMPS *lmp)
+bool TriboSPH::PropertyFixes::release(LAMMPS *lmp, const std::string &style)
 {
-  // modify->nfix is 0 while LAMMPS itself is being deleted: the fixes are going anyway
-  for (const auto &fixid : created)
-    if (lmp->modify->nfix && lmp->modify->get_fix_by_id(fixid)) lmp->modify->delete_fix(fixid);
+  // modify->nfix is 0 and update is gone while LAMMPS itself is being deleted: the fixes go
+  // anyway.  After an unfix, LAMMPS's compute property/atom keeps the index of a per-atom
+  // property it reads and would read freed memory once the property is gone (it does not
+  // look it up again in init, unlike dump custom), so with such a compute defined the fixes
+  // stay, with a note in the log.
+  Modify *modify = lmp->modify;
+  bool reader = false;
+  if (lmp->update)
+    for (auto *c : modify->get_compute_list())
+      if (utils::strmatch(c->style, "^property/atom")) reader = true;
+  bool kept = false;
+  for (const auto &fixid : created) {
+    if (!modify->nfix || !modify->get_fix_by_id(fixid)) continue;
+    if (reader) {
+      kept = true;
+      if (lmp->comm->me == 0)
+        utils::logmesg(lmp, "{}: fix {} (its per-atom properties) stays defined, since a compute "
+                            "property/atom may read them; unfix it once none does\n",
+                       style, fixid);
+    } else {
+      modify->delete_fix(fixid);
+    }
+  }
   created.clear();
+  return kept;
 }

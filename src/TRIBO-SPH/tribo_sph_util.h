@@ -15,6 +15,7 @@
 #include <vector>
 
 namespace LAMMPS_NS {
+class Fix;
 class LAMMPS;
 
 namespace TriboSPH {
@@ -31,6 +32,16 @@ namespace TriboSPH {
   void check_atoms(LAMMPS *lmp, const char *file, int line, bool bad, tagint tag,
                    const std::string &what);
 
+  // Every fix of the package integrates or counts forward in time: a time step <= 0 (which the
+  // timestep command accepts) stops the run with a message that names the style.
+  void require_timestep(LAMMPS *lmp, const char *style);
+
+  // The r-RESPA level at which a post_force fix of the package acts: the outermost, once per
+  // (outer) step, so that its running totals count each step once; -1 under run_style verlet.
+  int outer_respa_level(LAMMPS *lmp);
+  // the setup force of such a fix, under verlet (ilevel -1) or at r-RESPA level ilevel
+  void setup_post_force(LAMMPS *lmp, Fix *fix, int vflag, int ilevel);
+
   // index of a double-valued custom per-atom vector (ncols 0) or array (ncols > 0)
   int custom_index(LAMMPS *lmp, const char *name, int ncols);
 
@@ -44,7 +55,9 @@ namespace TriboSPH {
     // stops with the line to declare instead
     void ensure(LAMMPS *lmp, const std::string &style, const std::string &fixid,
                 const std::vector<std::string> &layouts);
-    void release(LAMMPS *lmp);
+    // delete the fixes this style created; returns true where they stay defined instead
+    // (while a compute property/atom exists, which could read them: see the .cpp)
+    bool release(LAMMPS *lmp, const std::string &style);
 
    private:
     std::vector<std::string> created;
