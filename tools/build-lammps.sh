@@ -51,6 +51,9 @@ for tool in cmake ninja mpicxx gcc xz; do
   command -v $tool >/dev/null || { echo "build-lammps: '$tool' is missing; run tools/setup.sh as root first" >&2; exit 1; }
 done
 
+# The Debian archive to fetch the source package from: TRIBO_SPH_DEBIAN_MIRROR, or the first
+# Debian archive in the system's apt sources (tools/debian-mirror.sh)
+mirror=$("$(dirname "${BASH_SOURCE[0]}")/debian-mirror.sh") || exit 1
 mkdir -p "$cache"
 work=$(mktemp -d "$cache/.build-$upver.XXXXXX")
 trap 'rm -rf "$work"' EXIT
@@ -61,8 +64,8 @@ apt_opts=(-o "Dir::Etc::SourceList=$work/sources.list" -o Dir::Etc::SourceParts=
           -o "Dir::State::Lists=$work/lists" -o "Dir::Cache=$work/cache" -o Acquire::Languages=none
           -o APT::Sandbox::User=root)
 mkdir -p "$work/lists/partial" "$work/cache/archives/partial" "$work/src"
-echo "deb-src http://deb.debian.org/debian $suite main" > "$work/sources.list"
-echo "build-lammps: fetching the Sources index of Debian $suite" >&2
+echo "deb-src $mirror $suite main" > "$work/sources.list"
+echo "build-lammps: fetching the Sources index of Debian $suite from $mirror" >&2
 apt-get "${apt_opts[@]}" update >&2
 # the orig tarball's name (.tar.xz or .tar.gz) and sha256 from the signed Sources index
 read -r want orig < <(apt-cache "${apt_opts[@]}" showsrc lammps |
@@ -70,7 +73,7 @@ read -r want orig < <(apt-cache "${apt_opts[@]}" showsrc lammps |
             /^Checksums-Sha256:/{s=1; next} /^[^ ]/{s=0}
             ok && s && index($3, f) == 1 {print $1, $3; exit}') || true
 if [ -z "${want:-}" ]; then
-  echo "build-lammps: Debian $suite does not list lammps $pkgver (or its orig tarball); cannot verify a download" >&2
+  echo "build-lammps: Debian $suite at $mirror does not list lammps $pkgver (or its orig tarball); cannot verify a download (set TRIBO_SPH_DEBIAN_MIRROR to an archive that carries $suite)" >&2
   exit 1
 fi
 # The archive answers 404 for this version's .dsc, so apt exits non-zero even when the
@@ -78,7 +81,7 @@ fi
 (cd "$work/src" && apt-get "${apt_opts[@]}" source --download-only "lammps=$pkgver" >&2) ||
   echo "build-lammps: apt-get source reported an error (expected: the .dsc is missing); checking the tarball" >&2
 if [ ! -f "$work/src/$orig" ]; then
-  echo "build-lammps: $orig did not arrive from deb.debian.org" >&2
+  echo "build-lammps: $orig did not arrive from $mirror" >&2
   exit 1
 fi
 got=$(sha256sum "$work/src/$orig" | cut -d' ' -f1)

@@ -151,6 +151,10 @@ if(LAMMPS_BINARY)
                                   $<TARGET_FILE_DIR:tribosphplugin> "${_version}")
 endif()
 
+# tools/debian-mirror.sh (the archive build-lammps.sh fetches from) on apt configurations of its own
+add_test(NAME test_debian_mirror COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_debian_mirror.sh
+                                         ${CMAKE_SOURCE_DIR}/tools/debian-mirror.sh)
+
 # the analysis script of examples/friction-iron (Debian's Python: numpy, scipy, matplotlib)
 if(EXISTS /usr/bin/python3)
   add_test(NAME test_analysis COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_analysis.py)
