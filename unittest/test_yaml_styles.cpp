@@ -1,8 +1,12 @@
 // YAML-driven style tests in the manner of LAMMPS's unittest/force-styles: each YAML file
-// names a system, a pair style with coefficients and the fixes; the test compares forces and
-// rates after setup and positions, velocities and rates after a few steps against the
-// references stored in the file, with newton on and off, after a restart and after a
-// write_data/read_data round trip.
+// names a system, a pair style with coefficients and the fixes.
+// - kind pair (test_pair_style's layout): forces and rates after setup and positions,
+//   velocities and rates after a few steps against the references stored in the file, and,
+//   where the file asks, single() of a sub-style and Pair::extract() values;
+// - kind fix (test_fix_timestep's layout): positions, velocities and rates after the run
+//   and the global scalar and vector of the fix with ID "test".
+// Each with newton on and off, after a restart (kind fix: in the middle of the run) and
+// after a write_data/read_data round trip.
 //
 //   test_yaml_styles file.yaml          run the comparisons
 //   test_yaml_styles -g file.yaml       regenerate the references in file.yaml
@@ -11,7 +15,11 @@
 #include "tribo_test.h"
 
 #include "comm.h"
+#include "fix.h"
+#include "force.h"
 #include "lammps.h"
+#include "modify.h"
+#include "pair.h"
 #include "version.h"
 
 #include "yaml-cpp/yaml.h"
@@ -33,6 +41,9 @@ struct Config {
   YAML::Node node;
   std::string dir;
   double epsilon() const { return node["epsilon"].as<double>(); }
+  bool fix_kind() const { return node["kind"] && node["kind"].as<std::string>() == "fix"; }
+  bool hybrid() const { return node["pair_style"].as<std::string>().rfind("hybrid", 0) == 0; }
+  int steps() const { return node["run_steps"].as<int>(); }
   std::vector<std::string> lines(const char *key) const
   {
     std::vector<std::string> out;
@@ -155,6 +166,112 @@ class YamlStyle : public TriboTest::LammpsTest {
             << stage << ": " << key << " atom " << kv.first << " column " << c;
   }
 
+  // after read_restart or read_data: what those files do not restore (the fixes, the groups
+  // and time step of a data file, and the coefficients of a hybrid's sub-styles, which LAMMPS
+  // does not store); groups given again by atom ID are the same groups
+  void reissue()
+  {
+    if (cfg.hybrid())
+      for (const auto &c : cfg.lines("pair_coeff")) cmd("pair_coeff " + c);
+    for (const auto &c : cfg.lines("post_commands"))
+      if (c.rfind("fix ", 0) == 0 || c.rfind("group ", 0) == 0 || c.rfind("timestep ", 0) == 0)
+        cmd(c);
+  }
+
+  // global scalar (if any) and vector of fix "test"
+  std::vector<double> fix_globals()
+  {
+    std::vector<double> out;
+    auto *fix = lmp->modify->get_fix_by_id("test");
+    EXPECT_NE(fix, nullptr) << "the file defines no fix with ID test";
+    if (!fix) return out;
+    if (fix->scalar_flag) out.push_back(fix->compute_scalar());
+    if (fix->vector_flag)
+      for (int k = 0; k < fix->size_vector; k++) out.push_back(fix->compute_vector(k));
+    return out;
+  }
+
+  void compare_values(const std::vector<double> &got, const char *key, double eps,
+                      const std::string &stage)
+  {
+    ASSERT_TRUE(cfg.node[key]) << key << " missing in " << yaml_file << "; regenerate with -g";
+    std::istringstream in(cfg.node[key].as<std::string>());
+    std::vector<double> ref;
+    double v;
+    while (in >> v) ref.push_back(v);
+    ASSERT_EQ(got.size(), ref.size()) << stage << ": " << key;
+    for (size_t k = 0; k < ref.size(); k++)
+      EXPECT_NEAR(got[k], ref[k], eps * std::fabs(ref[k]) + 1e-300)
+          << stage << ": " << key << " element " << k + 1;
+  }
+
+  // kind fix: the state after the remaining steps, and the fix's globals
+  void check_run(const std::string &stage, int steps)
+  {
+    const double eps = cfg.epsilon();
+    cmd(fmt::format("run {} post no", steps));
+    compare(collect("pos"), "run_pos", eps, stage);
+    compare(collect("vel"), "run_vel", eps, stage);
+    compare(collect("rates"), "run_rates", eps, stage);
+    compare_values(fix_globals(), "global_values", eps, stage);
+  }
+
+  // kind pair, where the file lists them: single() of a sub-style at given distances and
+  // Pair::extract() of per-type-pair arrays (dim 2) and scalars (dim 0)
+  LAMMPS_NS::Pair *single_style()
+  {
+    if (!cfg.node["single_style"]) return lmp->force->pair;
+    return lmp->force->pair_match(cfg.node["single_style"].as<std::string>(), 1, 0);
+  }
+  std::vector<double> singles()
+  {
+    std::vector<double> out;
+    auto *pair = single_style();
+    EXPECT_NE(pair, nullptr);
+    if (!pair) return out;
+    for (const auto &line : cfg.lines("single")) {
+      std::istringstream in(line);
+      int itype, jtype;
+      double r, fforce = 0.0;
+      in >> itype >> jtype >> r;
+      const double e = pair->single(0, 0, itype, jtype, r * r, 1.0, 1.0, fforce);
+      out.push_back(fforce);
+      out.push_back(e);
+    }
+    return out;
+  }
+  std::vector<double> extracts()
+  {
+    std::vector<double> out;
+    auto *pair = single_style();
+    if (!pair) return out;
+    const int ntypes = lmp->atom->ntypes;
+    for (const auto &line : cfg.lines("extract")) {
+      std::istringstream in(line);
+      std::string name;
+      int want;
+      in >> name >> want;
+      int dim = -1;
+      void *ptr = pair->extract(name.c_str(), dim);
+      EXPECT_NE(ptr, nullptr) << name;
+      EXPECT_EQ(dim, want) << name;
+      if (!ptr || dim != want) continue;
+      if (dim == 0) {
+        out.push_back(*(double *) ptr);
+      } else {
+        auto **a = (double **) ptr;
+        for (int i = 1; i <= ntypes; i++)
+          for (int j = i; j <= ntypes; j++) out.push_back(a[i][j]);
+      }
+    }
+    return out;
+  }
+  void check_extras(const std::string &stage)
+  {
+    if (cfg.node["single"]) compare_values(singles(), "single_values", cfg.epsilon(), stage);
+    if (cfg.node["extract"]) compare_values(extracts(), "extract_values", cfg.epsilon(), stage);
+  }
+
   void check_all(const std::string &stage, bool init_only = false)
   {
     const double eps = cfg.epsilon();
@@ -165,14 +282,35 @@ class YamlStyle : public TriboTest::LammpsTest {
     compare(collect("pos"), "run_pos", 5 * eps, stage);
     compare(collect("vel"), "run_vel", 5 * eps, stage);
     compare(collect("rates"), "run_rates", 5 * eps, stage);
+    check_extras(stage);
+  }
+
+  // the full test of each kind for a system built with newton on or off
+  void check_kind(const std::string &stage)
+  {
+    if (cfg.fix_kind()) {
+      check_run(stage, cfg.steps());
+    } else {
+      cmd("run 0 post no");
+      check_all(stage);
+    }
   }
 };
+
+namespace {
+std::string format_values(const std::vector<double> &v)
+{
+  std::string s;
+  for (double x : v) s += fmt::format("{}{:.16e}", s.empty() ? "" : " ", x);
+  return s;
+}
+}    // namespace
 
 TEST_F(YamlStyle, Generate)
 {
   if (!generate) GTEST_SKIP() << "only with -g";
   build(true);
-  cmd("run 0 post no");
+  if (!cfg.fix_kind()) cmd("run 0 post no");
   YAML::Node out = cfg.node;
   out["lammps_version"] = std::string(LAMMPS_VERSION);
   char date[16];
@@ -180,12 +318,17 @@ TEST_F(YamlStyle, Generate)
   std::strftime(date, sizeof(date), "%Y-%m-%d", std::localtime(&now));
   out["date_generated"] = std::string(date);
   out["natoms"] = (int) collect("pos").size();
-  out["init_forces"] = format_table(collect("forces"));
-  out["init_rates"] = format_table(collect("rates"));
-  cmd(fmt::format("run {} post no", cfg.node["run_steps"].as<int>()));
+  if (!cfg.fix_kind()) {
+    out["init_forces"] = format_table(collect("forces"));
+    out["init_rates"] = format_table(collect("rates"));
+  }
+  cmd(fmt::format("run {} post no", cfg.steps()));
   out["run_pos"] = format_table(collect("pos"));
   out["run_vel"] = format_table(collect("vel"));
   out["run_rates"] = format_table(collect("rates"));
+  if (cfg.fix_kind()) out["global_values"] = format_values(fix_globals());
+  if (cfg.node["single"]) out["single_values"] = format_values(singles());
+  if (cfg.node["extract"]) out["extract_values"] = format_values(extracts());
   if (lmp->comm->me == 0) {
     YAML::Emitter em;
     em << YAML::BeginDoc << YAML::BeginMap;
@@ -206,31 +349,34 @@ TEST_F(YamlStyle, NewtonOn)
 {
   if (generate) GTEST_SKIP();
   build(true);
-  cmd("run 0 post no");
-  check_all("newton on");
+  check_kind("newton on");
 }
 
 TEST_F(YamlStyle, NewtonOff)
 {
   if (generate) GTEST_SKIP();
   build(false);
-  cmd("run 0 post no");
-  check_all("newton off");
+  check_kind("newton off");
 }
 
 TEST_F(YamlStyle, RestartRoundTrip)
 {
   if (generate) GTEST_SKIP();
+  // kind fix: half the run, the restart, the other half
+  const int first = cfg.fix_kind() ? cfg.steps() / 2 : 0;
   build(true);
-  cmds({"run 0 post no", "write_restart yaml_test.restart"});
+  cmds({fmt::format("run {} post no", first), "write_restart yaml_test.restart"});
   close();
   open();
   openmp();
   cmd("read_restart yaml_test.restart");
-  for (const auto &c : cfg.lines("post_commands"))
-    if (c.rfind("fix ", 0) == 0) cmd(c);
-  cmd("run 0 post no");
-  check_all("restart");
+  reissue();
+  if (cfg.fix_kind()) {
+    check_run("restart", cfg.steps() - first);
+  } else {
+    cmd("run 0 post no");
+    check_all("restart");
+  }
   if (lmp->comm->me == 0) std::remove("yaml_test.restart");
 }
 
@@ -244,19 +390,31 @@ TEST_F(YamlStyle, DataFileRoundTrip)
   openmp();
   // the state fixes are declared before read_data so that their sections are read; fix
   // tribo/sph and fix tribo/heat then adopt them
-  bool heat = false;
-  for (const auto &c : cfg.lines("post_commands")) heat = heat || c.find("tribo/heat") != std::string::npos;
-  cmds({"units micro", "atom_style atomic", "atom_modify map array", "boundary f f f",
-        "fix sph_STATE all property/atom d_tribo_rho d_tribo_e d2_tribo_s 6 ghost no"});
-  if (heat) cmd("fix heat_STATE all property/atom temperature d_tribo_dtemp_prev ghost yes");
-  cmds({"comm_modify vel yes", "pair_style " + cfg.node["pair_style"].as<std::string>(),
-        std::string("read_data yaml_test.data fix sph_STATE NULL sph_STATE") +
-            (heat ? " fix heat_STATE NULL heat_STATE" : "")});
-  for (const auto &c : cfg.lines("post_commands"))
-    if (c.rfind("fix ", 0) == 0) cmd(c);
-  cmd("timestep " + std::to_string(2e-5));
-  cmd("run 0 post no");
-  check_all("data file", true);
+  // the property fixes are declared before read_data so that their sections are read (the
+  // file's data_properties, "ID properties" per line; by default the state of fix sph and
+  // fix heat); the styles then adopt them
+  std::vector<std::string> props = cfg.lines("data_properties");
+  if (props.empty()) {
+    bool heat = false;
+    for (const auto &c : cfg.lines("post_commands")) heat = heat || c.find("tribo/heat") != std::string::npos;
+    props.emplace_back("sph_STATE d_tribo_rho d_tribo_e d2_tribo_s 6 ghost no");
+    if (heat) props.emplace_back("heat_STATE temperature d_tribo_dtemp_prev ghost yes");
+  }
+  cmds({"units micro", "atom_style atomic", "atom_modify map array", "boundary f f f"});
+  std::string read = "read_data yaml_test.data";
+  for (const auto &p : props) {
+    const std::string id = p.substr(0, p.find(' '));
+    cmd("fix " + id + " all property/atom" + p.substr(id.size()));
+    read += " fix " + id + " NULL " + id;
+  }
+  cmds({"comm_modify vel yes", "pair_style " + cfg.node["pair_style"].as<std::string>(), read});
+  reissue();
+  if (cfg.fix_kind()) {
+    check_run("data file", cfg.steps());
+  } else {
+    cmd("run 0 post no");
+    check_all("data file", true);
+  }
   if (lmp->comm->me == 0) std::remove("yaml_test.data");
 }
 

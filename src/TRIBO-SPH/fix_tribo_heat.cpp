@@ -134,6 +134,19 @@ void FixTriboHeat::init()
     h.bit = group->bitmask[ig];
   }
   dtv = update->dt;
+  // the held groups take their temperatures before the setup's force computation, so that
+  // the setup rates (the first step's predictor) see them
+  apply_holds();
+}
+
+void FixTriboHeat::apply_holds()
+{
+  double *temp = atom->temperature;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    const double th = held_temperature(i);
+    if (th > 0.0) temp[i] = th;
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -152,12 +165,6 @@ double FixTriboHeat::held_temperature(int i) const
 
 void FixTriboHeat::setup(int /*vflag*/)
 {
-  double *temp = atom->temperature;
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (!(atom->mask[i] & groupbit)) continue;
-    const double th = held_temperature(i);
-    if (th > 0.0) temp[i] = th;
-  }
   check_state();
   const double dtheat = dt_estimate();
   if (comm->me == 0 && dtheat < 1.0e300) {

@@ -68,6 +68,7 @@ class FixTriboHeat : public Fix {
   FixTriboSPH *fix_sph;
 
   double held_temperature(int i) const;
+  void apply_holds();
   double heating(int i) const;
   double held_power();
   void store_rates();
