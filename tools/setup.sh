@@ -43,6 +43,7 @@ cat > "$build/env.sh" <<ENV
 export LMP="$prefix/bin/lmp"
 export LAMMPS_PLUGIN_PATH="$build"
 export LAMMPS_POTENTIALS="$top/potentials"
+export PYTHONPATH="$top/python\${PYTHONPATH:+:\$PYTHONPATH}"
 export OMP_NUM_THREADS=\${OMP_NUM_THREADS:-1}
 ENV
 echo "setup: LAMMPS in $prefix, plugin $build/tribosphplugin.so; source build/env.sh to use them"

@@ -155,16 +155,20 @@ endif()
 add_test(NAME test_debian_mirror COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_debian_mirror.sh
                                          ${CMAKE_SOURCE_DIR}/tools/debian-mirror.sh)
 
-# the analysis script of examples/friction-iron (Debian's Python: numpy, scipy, matplotlib)
+# the Python tests import the analysis package python/tribo_sph (Debian's Python: numpy,
+# scipy, matplotlib)
+set(PYTHON_TEST_ENV "MPLBACKEND=Agg;PYTHONPATH=${CMAKE_SOURCE_DIR}/python")
+
+# the friction-iron analysis
 if(EXISTS /usr/bin/python3)
   add_test(NAME test_analysis COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_analysis.py)
-  set_tests_properties(test_analysis PROPERTIES ENVIRONMENT "MPLBACKEND=Agg")
+  set_tests_properties(test_analysis PROPERTIES ENVIRONMENT "${PYTHON_TEST_ENV}")
 endif()
 
 # the paper's scene (the study's archived Case 2) against its rigid-column reduction (1 s)
 if(EXISTS /usr/bin/python3)
   add_test(NAME test_rigid_column COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_rigid_column.py)
-  set_tests_properties(test_rigid_column PROPERTIES TIMEOUT 60)
+  set_tests_properties(test_rigid_column PROPERTIES TIMEOUT 60 ENVIRONMENT "${PYTHON_TEST_ENV}")
 endif()
 
 # the scene tests: python scripts that run the stock lmp with the plugin,
@@ -176,7 +180,7 @@ function(add_scene_test name timeout)
   add_test(NAME ${name} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/${name}.py
                                 ${TEST_LMP} $<TARGET_FILE_DIR:tribosphplugin>
                                 ${CMAKE_SOURCE_DIR}/potentials)
-  set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} ENVIRONMENT "MPLBACKEND=Agg")
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} ENVIRONMENT "${PYTHON_TEST_ENV}")
 endfunction()
 
 # the paper's scene, quick variant, on 2 ranks (about 40 s here)

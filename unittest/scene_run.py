@@ -6,7 +6,6 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SCRIPT = os.path.join(HERE, "..", "examples", "friction-iron", "in.friction-iron")
-sys.path.insert(0, os.path.join(HERE, "..", "examples", "friction-iron"))
 
 
 class Checks:

@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Tests of examples/friction-iron/analyze.py on synthetic data with known parameters.
+"""Tests of the friction-iron analysis (python/tribo_sph, the package behind
+examples/friction-iron/analyze.py) on synthetic data with known parameters.
 
     /usr/bin/python3 unittest/test_analysis.py          (or: -m unittest from unittest/)
 
@@ -12,11 +13,8 @@ import tempfile
 import unittest
 
 os.environ.setdefault("MPLBACKEND", "Agg")
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "examples", "friction-iron"))
-
 import numpy as np                       # noqa: E402
-import analyze as an                     # noqa: E402
+import tribo_sph as an                   # noqa: E402
 
 A_CG = 0.855
 

@@ -18,8 +18,7 @@ from scene_run import Checks
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SCENE = os.path.join(HERE, "..", "examples", "friction-contact")
-sys.path.insert(0, SCENE)
-import analyze_contact  # noqa: E402
+from tribo_sph import contact as analyze_contact
 
 lmp, plugindir, potentials = sys.argv[1:4]
 check = Checks()

@@ -16,7 +16,7 @@ import tempfile
 import numpy as np
 
 from scene_run import HERE, Checks
-import analyze  # noqa: E402  (examples/friction-iron, on the path through scene_run)
+import tribo_sph as analyze
 
 lmp, plugindir, potentials = sys.argv[1:4]
 RUN_STUDY = os.path.join(HERE, "..", "examples", "friction-iron", "run-study")

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
-"""The paper's scene against its rigid-column reduction (examples/friction-iron/rigid_column.py):
-the full SPH run of the study (Case 2, 50 m/s, the whole 55.575 um slide, from the archive
-doc/results/study-2026-12-12.tar.xz) and the reduction over the same slide must agree, so
+"""The paper's scene against its rigid-column reduction (tribo_sph.rigid_column):
+the full SPH run of the study (Case 2, 50 m/s, the whole 55.575 um slide: its mu.dat, log and
+run.vars from the archive doc/results/study-2026-12-12.tar.xz, in unittest/data/case2_V50.tar.xz)
+and the reduction over the same slide must agree, so
 that this fails if either the scene's mechanics or the reduction changes.  Also checks the
 numbers of the bounds that doc/results.md quotes ("What the paper's model cannot give").
 
@@ -18,14 +19,11 @@ import time
 import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-EXAMPLE = os.path.join(HERE, "..", "examples", "friction-iron")
-ARCHIVE = os.path.join(HERE, "..", "doc", "results", "study-2026-12-12.tar.xz")
+ARCHIVE = os.path.join(HERE, "data", "case2_V50.tar.xz")
 RUN = "study-2026-12-12/case2_V50"
-sys.path.insert(0, EXAMPLE)
-
-import numpy as np                                  # noqa: E402
-import rigid_column as rc                           # noqa: E402
-from tribo_analysis import load, stats              # noqa: E402
+import numpy as np
+from tribo_sph import load, stats
+from tribo_sph import rigid_column as rc
 
 
 class TestSceneAgainstReduction(unittest.TestCase):

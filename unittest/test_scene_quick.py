@@ -15,7 +15,7 @@ import tempfile
 import numpy as np
 
 from scene_run import Checks, run_scene
-import analyze  # noqa: E402  (examples/friction-iron, on the path through scene_run)
+import tribo_sph as analyze
 
 lmp, plugindir, potentials = sys.argv[1:4]
 check = Checks()

@@ -17,19 +17,20 @@ the +x sliding, so mu comes out negative; the paper's friction coefficient is |m
 reported; the figures show the friction coefficient with the paper's sign (-mu when the mean
 is negative, as labelled on the axes).
 
-The work is done by the package tribo_analysis beside this script (loading, statistics, fits,
-figures, tables); its functions are importable from here too (nothing runs at import), and
-unittest/test_analysis.py tests them.
-Needs numpy, scipy and matplotlib (Debian: /usr/bin/python3).
+The work is done by the package tribo_sph (python/tribo_sph in the repository: loading,
+statistics, fits, figures, tables; source build/env.sh to put it on PYTHONPATH), which
+unittest/test_analysis.py tests.  Needs numpy, scipy and matplotlib (Debian: /usr/bin/python3).
 """
 
 import argparse
 import os
 import sys
 
-from tribo_analysis import *                    # noqa: F401,F403  (the API, for importers)
-from tribo_analysis import (DOC_BEGIN, DOC_END, SIGN_NOTE, analyze_single,  # noqa: F811
-                            analyze_study, update_doc)
+try:
+    from tribo_sph import DOC_BEGIN, DOC_END, SIGN_NOTE, analyze_single, analyze_study, update_doc
+except ImportError as e:
+    raise SystemExit("analyze.py: %s; source build/env.sh (it puts the repository's python/ on "
+                     "PYTHONPATH)" % e)
 
 
 def main(argv=None):

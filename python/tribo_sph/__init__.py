@@ -1,4 +1,4 @@
-"""Analysis of the friction-iron runs (Le Van Sang et al., friction of micronscale iron).
+"""tribo_sph: the analysis of TRIBO-SPH's runs (Le Van Sang et al., friction of micronscale iron).
 
 The modules, by concern:
     constants  the scene's constants and the paper's numbers
@@ -8,9 +8,14 @@ The modules, by concern:
     figures    the figures (PNG)
     tables     printed summaries, markdown tables, the update of doc/results.md
     analysis   one run, a study, one run directory: numbers, figures, results.json
+    rigid_column  the paper's scene reduced to one rigid column, and the bounds it gives
+    contact    friction, heat and the energy budget of the friction-contact scene
+    main_job   the main job's accuracy over the whole slide against a reference run
 
-analyze.py (beside this package) is the command line; the names below are its API, and
-importing analyze gives the same names.  Nothing runs at import.
+The names below are the friction-iron analysis (examples/friction-iron/analyze.py is its
+command line); the other modules are imported by name.  Nothing runs at import.  The command
+lines beside the examples and in bench/ import this package: build/env.sh puts the
+repository's python/ on PYTHONPATH.
 """
 
 from .constants import (A_CG, L4_PARTICLES, LAYERS, MU_COLUMNS, PAPER, PAPER_L4_HEAT_FJ,
