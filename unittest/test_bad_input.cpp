@@ -77,7 +77,7 @@ TEST_F(BadInput, FixTriboSPHMissingTwiceOrBad)
 {
   box();
   good_pair();
-  EXPECT_LMP_ERROR(cmd("run 0"), "needs exactly one fix tribo/sph \\(found 0\\)");
+  EXPECT_LMP_ERROR(cmd("run 0"), "Pair style tribo/sph needs fix tribo/sph");
   EXPECT_LMP_ERROR(cmd("fix sph all tribo/sph courant 2"), "courant must be in \\(0,1\\]");
   EXPECT_LMP_ERROR(cmd("fix sph all tribo/sph nonsense"), "Unknown fix tribo/sph keyword 'nonsense'");
   EXPECT_LMP_ERROR(cmd("fix sph all tribo/sph adapt maybe"), "Expected boolean");
@@ -339,6 +339,16 @@ TEST_F(BadInput, TriboInterface)
   cmds({"pair_coeff 1 1 1 1 1 1", "pair_coeff 2 2 1 1 1 1", "pair_style tribo/interface conduction yes",
         "pair_coeff * * 1 1 1 1"});
   EXPECT_LMP_ERROR(cmd("run 0"), "conduction yes needs pair style tribo/sph");
+  // with the hub, the other partners are checked once, at setup: pair tribo/sph, then fix
+  // tribo/heat
+  cmd("fix hub all tribo/sph state no");
+  EXPECT_LMP_ERROR(cmd("run 0"), "conduction yes needs pair style tribo/sph, fix tribo/sph and "
+                                 "fix tribo/heat");
+  cmds({"pair_style hybrid/overlay tribo/sph tribo/interface conduction yes",
+        "pair_coeff * * tribo/sph 7.86 1.075e8 5.25e7", "pair_coeff * * tribo/interface 1 1 1 1"});
+  EXPECT_LMP_ERROR(cmd("run 0"), "conduction yes needs pair style tribo/sph, fix tribo/sph and "
+                                 "fix tribo/heat");
+  cmds({"fix heat all tribo/heat Fe.thermal", "set group all temperature 300", "run 0 post no"});
 }
 
 TEST_F(BadInput, InterfaceNeedsGhostVelocities)

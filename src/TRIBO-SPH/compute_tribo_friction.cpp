@@ -12,15 +12,13 @@
 
 #include "atom.h"
 #include "error.h"
-#include "fix_tribo_pt.h"
-#include "fix_tribo_sph.h"
+#include "fix.h"
 #include "force.h"
 #include "group.h"
 #include "modify.h"
-#include "pair_tribo_interface.h"
+#include "pair.h"
 #include "update.h"
 
-#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -38,7 +36,7 @@ static int axis(LAMMPS *lmp, const char *what, const char *arg)
 /* ---------------------------------------------------------------------- */
 
 ComputeTriboFriction::ComputeTriboFriction(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), slide(0), normal(2), hub(nullptr), iface(nullptr), checked(0)
+    Compute(lmp, narg, arg), slide(0), normal(2), iface(nullptr), checked(0)
 {
   int iarg = 3;
   while (iarg < narg) {
@@ -79,30 +77,28 @@ ComputeTriboFriction::~ComputeTriboFriction()
 
 void ComputeTriboFriction::init()
 {
-  // the interface attaches to fix tribo/sph in its init_style, before this; the drives in
-  // their init, which modify->init() calls after this: they are found at each evaluation
-  auto sphfixes = modify->get_fix_by_style("^tribo/sph$");
-  hub = sphfixes.empty() ? nullptr : dynamic_cast<FixTriboSPH *>(sphfixes[0]);
-  iface = hub ? hub->interface_pair() : nullptr;
+  // the interface forces by Pair::extract_peratom(); the drives' spring forces are their
+  // per-atom arrays
+  iface = force->pair_match("tribo/interface", 1, 0);
   if (!iface)
-    error->all(FLERR, "Compute tribo/friction needs pair style tribo/interface (in a hybrid) and "
-                      "fix tribo/sph (with 'move no state no' where other fixes move the atoms)");
+    error->all(FLERR, "Compute tribo/friction needs pair style tribo/interface (alone or in a "
+                      "hybrid)");
+  find_springs();
 }
 
 /* ----------------------------------------------------------------------
-   the drives summed: all attached to fix tribo/sph, or those named by spring, in that order
+   the drives summed: every fix tribo/pt, or those named by spring, in that order
 ------------------------------------------------------------------------- */
 
 void ComputeTriboFriction::find_springs()
 {
   springs.clear();
-  const auto &drives = hub->drives();
-  if (springids.empty()) springs = drives;
+  if (springids.empty()) springs = modify->get_fix_by_style("^tribo/pt$");
   for (const auto &sid : springids) {
-    auto it = std::find_if(drives.begin(), drives.end(), [&](FixTriboPT *f) { return sid == f->id; });
-    if (it == drives.end())
+    Fix *f = modify->get_fix_by_id(sid);
+    if (!f || strcmp(f->style, "tribo/pt") != 0)
       error->all(FLERR, "Compute tribo/friction spring: {} is not a fix tribo/pt", sid);
-    springs.push_back(*it);
+    springs.push_back(f);
   }
 }
 
@@ -114,15 +110,15 @@ void ComputeTriboFriction::find_springs()
 void ComputeTriboFriction::compute_vector()
 {
   invoked_vector = update->ntimestep;
-  find_springs();
-  double **fint = iface->interface_force();
-  const double *ncontact = iface->contacts();
+  int ncol;
+  auto **fint = (double **) iface->extract_peratom("interface_force", ncol);
+  const auto *ncontact = (const double *) iface->extract_peratom("contacts", ncol);
   const int *mask = atom->mask;
   double mine[5] = {0.0, 0.0, 0.0, 0.0, 0.0}, all[5];
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     for (auto *s : springs) {
-      double **fs = s->spring_force();
+      double **fs = s->array_atom;
       if (!fs) continue;
       mine[0] += fs[i][slide];
       mine[2] += fs[i][normal];

@@ -18,9 +18,6 @@ ComputeStyle(tribo/friction,ComputeTriboFriction);
 
 namespace LAMMPS_NS {
 
-class FixTriboPT;
-class FixTriboSPH;
-class PairTriboInterface;
 
 class ComputeTriboFriction : public Compute {
  public:
@@ -32,9 +29,8 @@ class ComputeTriboFriction : public Compute {
  protected:
   int slide, normal;    // axes 0, 1, 2
   std::vector<std::string> springids;
-  std::vector<FixTriboPT *> springs;
-  FixTriboSPH *hub;
-  PairTriboInterface *iface;
+  std::vector<class Fix *> springs;
+  class Pair *iface;
   int checked;
 
   void find_springs();

@@ -10,11 +10,11 @@
 
 #include "atom.h"
 #include "error.h"
-#include "fix_tribo_heat.h"
-#include "fix_tribo_sph.h"
+#include "fix.h"
 #include "group.h"
 #include "modify.h"
 #include "tribo_sph_util.h"
+#include "tribo_thermal_table.h"
 #include "update.h"
 
 #include <cstring>
@@ -24,7 +24,7 @@ using namespace LAMMPS_NS;
 /* ---------------------------------------------------------------------- */
 
 ComputeTriboTemp::ComputeTriboTemp(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), weight(NONE), hub(nullptr)
+    Compute(lmp, narg, arg), weight(NONE), table(nullptr)
 {
   int iarg = 3;
   while (iarg < narg) {
@@ -77,13 +77,15 @@ void ComputeTriboTemp::init()
       error->all(FLERR, "Compute tribo/temp: group {} is empty, its mean temperature is undefined", n);
     bits.push_back(group->bitmask[ig]);
   }
-  hub = nullptr;
+  // C_p(T) from fix tribo/heat's thermal table, by Fix::extract()
+  table = nullptr;
   if (weight == HEAT) {
-    auto fixes = modify->get_fix_by_style("^tribo/sph$");
-    hub = fixes.empty() ? nullptr : dynamic_cast<FixTriboSPH *>(fixes[0]);
-    if (!hub)
-      error->all(FLERR, "Compute tribo/temp weight heat needs fix tribo/heat (for Cp(T)) and "
-                        "fix tribo/sph");
+    const auto fixes = modify->get_fix_by_style("^tribo/heat$");
+    int dim = -1;
+    if (!fixes.empty())
+      table = (const TriboThermalTable *) fixes[0]->extract("thermal_table", dim);
+    if (!table)
+      error->all(FLERR, "Compute tribo/temp weight heat needs fix tribo/heat (for Cp(T))");
   }
 }
 
@@ -96,14 +98,10 @@ void ComputeTriboTemp::compute_vector()
   std::vector<double> mine(2 * n, 0.0), all(2 * n);
   const double *temp = atom->temperature;
   const int *mask = atom->mask;
-  // fix tribo/heat attaches to fix tribo/sph in its init, which comes after this compute's
-  const FixTriboHeat *heat = hub ? hub->heat_fix() : nullptr;
-  if (weight == HEAT && !heat)
-    error->all(FLERR, "Compute tribo/temp weight heat needs fix tribo/heat (for Cp(T))");
   for (int i = 0; i < atom->nlocal; i++) {
     double w = 1.0;
     if (weight != NONE) w = TriboSPH::atom_mass(atom, i);
-    if (weight == HEAT) w *= heat->thermal_table().heat_capacity(temp[i]);
+    if (weight == HEAT) w *= table->heat_capacity(temp[i]);
     for (int g = 0; g < n; g++)
       if (mask[i] & bits[g]) {
         mine[2 * g] += w * temp[i];

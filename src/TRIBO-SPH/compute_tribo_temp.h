@@ -18,7 +18,7 @@ ComputeStyle(tribo/temp,ComputeTriboTemp);
 
 namespace LAMMPS_NS {
 
-class FixTriboSPH;
+class TriboThermalTable;
 
 class ComputeTriboTemp : public Compute {
  public:
@@ -33,7 +33,7 @@ class ComputeTriboTemp : public Compute {
   std::vector<std::string> names;
   std::vector<int> bits;
   int weight;
-  FixTriboSPH *hub;
+  const TriboThermalTable *table;    // fix tribo/heat's, for weight heat
 };
 
 }    // namespace LAMMPS_NS

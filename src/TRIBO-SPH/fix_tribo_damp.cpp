@@ -14,7 +14,6 @@
 #include "comm.h"
 #include "error.h"
 #include "fix_tribo_sph.h"
-#include "modify.h"
 #include "tribo_sph_util.h"
 #include "update.h"
 
@@ -69,11 +68,10 @@ void FixTriboDamp::init()
   ilevel_respa = TriboSPH::outer_respa_level(lmp);
   fix_sph = nullptr;
   if (!heat_flag) return;
-  auto sphfixes = modify->get_fix_by_style("^tribo/sph$");
-  if (sphfixes.empty())
+  fix_sph = FixTriboSPH::find(lmp);
+  if (!fix_sph)
     error->all(FLERR, "Fix tribo/damp heat yes needs fix tribo/sph, whose internal energy (and "
                       "fix tribo/heat's temperature) receive the heat");
-  fix_sph = dynamic_cast<FixTriboSPH *>(sphfixes[0]);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -16,12 +16,10 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
-#include "fix_tribo_sph.h"
 #include "force.h"
 #include "group.h"
 #include "modify.h"
-#include "pair_tribo_interface.h"
-#include "pair_tribo_sph.h"
+#include "pair.h"
 #include "update.h"
 
 #include <cmath>
@@ -124,10 +122,9 @@ void FixTriboHeat::init()
 {
   TriboSPH::require_timestep(lmp, "Fix tribo/heat");
   idtemp0 = TriboSPH::custom_index(lmp, "tribo_dtemp_prev", 0);
-  auto sphfixes = modify->get_fix_by_style("^tribo/sph$");
-  if (sphfixes.empty()) error->all(FLERR, "Fix tribo/heat needs fix tribo/sph");
-  fix_sph = dynamic_cast<FixTriboSPH *>(sphfixes[0]);
-  fix_sph->attach(this);
+  fix_sph = FixTriboSPH::find(lmp);
+  if (!fix_sph) error->all(FLERR, "Fix tribo/heat needs fix tribo/sph");
+  fix_sph->set_heat_model(this, this);
   for (auto &h : holds) {
     const int ig = group->find(h.group);
     if (ig < 0) error->all(FLERR, "Fix tribo/heat hold: group {} no longer exists", h.group);
@@ -305,22 +302,21 @@ void FixTriboHeat::reset_dt()
 
 /* ----------------------------------------------------------------------
    explicit conduction: dt < about 0.13 h^2 rho C_p / kappa on the reference lattice
-   (measured, bench/performance-notes.md); courant (0.1) times h^2 rho C_p / kappa
+   (measured, doc/performance.md); courant (0.1) times h^2 rho C_p / kappa
 ------------------------------------------------------------------------- */
 
 double FixTriboHeat::dt_estimate_local() const
 {
   double dtmin = 1.0e300;
   if (!fix_sph || !fix_sph->conduction_on()) return dtmin;
-  const PairTriboSPH *sph_pair = fix_sph->sph_pair();
   const double *temp = atom->temperature;
   const double *rho = fix_sph->density();
   const int *type = atom->type;
   for (int i = 0; i < atom->nlocal; i++) {
-    if (!(atom->mask[i] & groupbit) || !sph_pair->has_material(type[i])) continue;
+    if (!(atom->mask[i] & groupbit) || !fix_sph->has_material(type[i])) continue;
     const double kappa = table.conductivity(temp[i]);
     if (kappa <= 0.0) continue;
-    const double h = sph_pair->smoothing_length_of(i);
+    const double h = fix_sph->smoothing_length_of(i);
     dtmin = MIN(dtmin, courant * h * h * rho[i] * table.heat_capacity(temp[i]) / kappa);
   }
   return dtmin;
@@ -344,8 +340,11 @@ double FixTriboHeat::compute_vector(int n)
 {
   if (n == 1) return held_heat;
   if (n == 2) {
-    const auto *iface = fix_sph ? fix_sph->interface_pair() : nullptr;
-    return iface ? iface->friction_heat() : 0.0;
+    // pair tribo/interface's running total, where there is one
+    Pair *iface = force->pair_match("tribo/interface", 1, 0);
+    int dim;
+    const auto *q = iface ? (const double *) iface->extract("friction_heat", dim) : nullptr;
+    return q ? *q : 0.0;
   }
   const double *temp = atom->temperature;
   double mine = 0.0, all;
@@ -361,6 +360,8 @@ void *FixTriboHeat::extract(const char *name, int &dim)
 {
   dim = 0;
   if (strcmp(name, "held_heat") == 0) return (void *) &held_heat;
+  // the thermal table (a TriboThermalTable), for compute tribo/temp's heat weights
+  if (strcmp(name, "thermal_table") == 0) return (void *) &table;
   return nullptr;
 }
 

@@ -13,6 +13,7 @@ FixStyle(tribo/heat,FixTriboHeat);
 #define LMP_FIX_TRIBO_HEAT_H
 
 #include "fix.h"
+#include "fix_tribo_sph.h"
 #include "tribo_sph_util.h"
 #include "tribo_thermal_table.h"
 
@@ -20,9 +21,8 @@ FixStyle(tribo/heat,FixTriboHeat);
 
 namespace LAMMPS_NS {
 
-class FixTriboSPH;
-
-class FixTriboHeat : public Fix {
+// the heat model of fix tribo/sph: kappa(T) for its communication, and a time-step limit
+class FixTriboHeat : public Fix, public TriboSPH::HubClient, public TriboSPH::HeatModel {
  public:
   FixTriboHeat(class LAMMPS *, int, char **);
   ~FixTriboHeat() override;
@@ -38,14 +38,12 @@ class FixTriboHeat : public Fix {
   void restart(char *) override;
   void *extract(const char *, int &) override;
 
-  double conductivity(double temp) const { return table.conductivity(temp); }
-  void fill_conductivity(double *kappa) const;
-  void release_hub() { fix_sph = nullptr; }
+  void fill_conductivity(double *kappa) const override;
+  void release_hub() override { fix_sph = nullptr; }
   // explicit conduction limit courant * h^2 rho C_p / kappa (min over the group; 1e300 when
   // conduction is off), part of fix tribo/sph's CFL estimate
-  double dt_estimate_local() const;
+  double dt_estimate_local() const override;
   double dt_estimate() const;
-  const TriboThermalTable &thermal_table() const { return table; }
 
  protected:
   TriboThermalTable table;

@@ -13,10 +13,8 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
-#include "fix_tribo_sph.h"
 #include "group.h"
 #include "memory.h"
-#include "modify.h"
 #include "tribo_sph_util.h"
 #include "update.h"
 
@@ -37,7 +35,7 @@ FixTriboPT::FixTriboPT(LAMMPS *lmp, int narg, char **arg) :
     stepbase(update->ntimestep), dtbase(update->dt),
     espring_local(0.0), fsum_local{0.0, 0.0, 0.0}, work(0.0), power_prev(0.0), on{1, 1, 1},
     com(0), masstotal(0.0), xcm0{0.0, 0.0, 0.0}, ianchor(-1), nmax(0), ilevel_respa(-1),
-    fspr(nullptr), fix_sph(nullptr)
+    fspr(nullptr)
 {
   double kv = -1.0;
   int iarg = 3;
@@ -112,7 +110,6 @@ FixTriboPT::FixTriboPT(LAMMPS *lmp, int narg, char **arg) :
 
 FixTriboPT::~FixTriboPT()
 {
-  if (fix_sph) fix_sph->detach(this);
   memory->destroy(fspr);
   // anchors that stay defined (see PropertyFixes::release) are marked unset, so that a drive
   // defined again with this ID starts from the atoms' positions then, as a new one does
@@ -206,10 +203,6 @@ void FixTriboPT::init()
   rebase();
   if (!com) ianchor = TriboSPH::custom_index(lmp, anchorname.c_str(), 4);
   ilevel_respa = TriboSPH::outer_respa_level(lmp);
-  // compute tribo/friction finds the drives through fix tribo/sph, where there is one
-  auto sphfixes = modify->get_fix_by_style("^tribo/sph$");
-  fix_sph = sphfixes.empty() ? nullptr : dynamic_cast<FixTriboSPH *>(sphfixes[0]);
-  if (fix_sph) fix_sph->attach(this);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -17,8 +17,6 @@ FixStyle(tribo/pt,FixTriboPT);
 
 namespace LAMMPS_NS {
 
-class FixTriboSPH;
-
 class FixTriboPT : public Fix {
  public:
   FixTriboPT(class LAMMPS *, int, char **);
@@ -36,9 +34,6 @@ class FixTriboPT : public Fix {
   void restart(char *) override;
   double memory_usage() override;
 
-  double **spring_force() const { return fspr; }
-  void release_hub() { fix_sph = nullptr; }
-
  protected:
   double kspring, speed, dir[3];
   double tbase;         // time since the definition at step stepbase
@@ -54,7 +49,6 @@ class FixTriboPT : public Fix {
   double **fspr;
   std::string propid, anchorname;
   TriboSPH::PropertyFixes props;
-  FixTriboSPH *fix_sph;
 
   double elapsed() const;
   void rebase();

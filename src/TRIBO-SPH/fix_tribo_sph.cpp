@@ -13,15 +13,13 @@
 
 #include "comm.h"
 #include "error.h"
-#include "fix_tribo_heat.h"
-#include "fix_tribo_pt.h"
 #include "force.h"
 #include "group.h"
 #include "memory.h"
 #include "modify.h"
 #include "output.h"
-#include "pair_tribo_interface.h"
-#include "pair_tribo_sph.h"
+#include "pair.h"
+#include "tribo_sph_physics.h"
 #include "update.h"
 
 #include <algorithm>
@@ -43,13 +41,13 @@ enum { COMM_STRESS = 1, COMM_HEAT = 2 };
 
 FixTriboSPH::FixTriboSPH(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), dtv(0.0), courant(0.15), adapt(0), move(1), evolve(1), irho(-1),
-    ie(-1), is(-1), idrho0(-1), ide0(-1), ids0(-1), if0(-1), sph(nullptr), iface(nullptr),
-    heat(nullptr), nmax(0), drho(nullptr), dedt(nullptr), dsdt(nullptr), qext(nullptr),
+    ie(-1), is(-1), idrho0(-1), ide0(-1), ids0(-1), if0(-1), mat_owner(nullptr), heat(nullptr),
+    heat_owner(nullptr), nmax(0), drho(nullptr), dedt(nullptr), dsdt(nullptr), qext(nullptr),
     kappa(nullptr), hlen(nullptr), comm_mode(0)
 {
-  if (!modify->get_fix_by_style("^tribo/sph$").empty())
+  if (const auto *other = find(lmp))
     error->all(FLERR, "Fix tribo/sph may be defined only once (fix {} exists); one fix "
-                      "integrates all SPH atoms", modify->get_fix_by_style("^tribo/sph$")[0]->id);
+                      "integrates all SPH atoms", other->id);
 
   int iarg = 3;
   while (iarg < narg) {
@@ -92,10 +90,7 @@ FixTriboSPH::FixTriboSPH(LAMMPS *lmp, int narg, char **arg) :
 FixTriboSPH::~FixTriboSPH()
 {
   // the attached styles outlive this fix only after an unfix: they must not call it again
-  if (sph) sph->release_hub();
-  if (iface) iface->release_hub();
-  if (heat) heat->release_hub();
-  for (auto *pt : ptfixes) pt->release_hub();
+  for (auto *c : clients) c->release_hub();
   props.release(lmp, "Fix tribo/sph");
   delete[] extlist;    // the base class does not free it
   memory->destroy(drho);
@@ -141,32 +136,84 @@ void FixTriboSPH::find_state()
 
 /* ---------------------------------------------------------------------- */
 
-void FixTriboSPH::attach(FixTriboPT *f)
+FixTriboSPH *FixTriboSPH::find(LAMMPS *lmp)
 {
-  if (std::find(ptfixes.begin(), ptfixes.end(), f) == ptfixes.end()) ptfixes.push_back(f);
+  const auto fixes = lmp->modify->get_fix_by_style("^tribo/sph$");
+  return fixes.empty() ? nullptr : dynamic_cast<FixTriboSPH *>(fixes[0]);
 }
 
-void FixTriboSPH::detach(const void *style)
+void FixTriboSPH::attach(TriboSPH::HubClient *c)
 {
-  if (style == sph) sph = nullptr;
-  if (style == iface) iface = nullptr;
-  if (style == heat) heat = nullptr;
-  ptfixes.erase(std::remove(ptfixes.begin(), ptfixes.end(), style), ptfixes.end());
+  if (std::find(clients.begin(), clients.end(), c) == clients.end()) clients.push_back(c);
 }
 
-bool FixTriboSPH::stress_on() const
+void FixTriboSPH::detach(TriboSPH::HubClient *c)
 {
-  return sph && sph->stress_on();
+  clients.erase(std::remove(clients.begin(), clients.end(), c), clients.end());
+  if (mat_owner == c) mat_owner = nullptr;
+  if (heat_owner == c) {
+    heat = nullptr;
+    heat_owner = nullptr;
+  }
+  set_contact_conduction(c, false);
 }
 
-bool FixTriboSPH::conduction_on() const
+void FixTriboSPH::set_materials(TriboSPH::HubClient *owner, const TriboSPH::Materials &m)
 {
-  return sph && heat && sph->conduction_wanted();
+  attach(owner);
+  mat = m;
+  mat_owner = owner;
+}
+
+void FixTriboSPH::set_heat_model(TriboSPH::HubClient *owner, const TriboSPH::HeatModel *h)
+{
+  attach(owner);
+  heat = h;
+  heat_owner = owner;
+}
+
+void FixTriboSPH::set_contact_conduction(TriboSPH::HubClient *owner, bool on)
+{
+  auto &cc = contact_conduction;
+  cc.erase(std::remove(cc.begin(), cc.end(), owner), cc.end());
+  if (on) {
+    attach(owner);
+    cc.push_back(owner);
+  }
 }
 
 /* ----------------------------------------------------------------------
-   the pair styles attached in their init_style (force->init runs before modify->init);
-   fix tribo/heat and fix tribo/pt attach in their init, which may come later
+   the material of the types, as pair tribo/sph handed it over
+------------------------------------------------------------------------- */
+
+double FixTriboSPH::sound_speed_of(int type, double rho) const
+{
+  return TriboSPH::sound_speed(rho, mat.bulk[type], mat.stress ? mat.shear[type] : 0.0);
+}
+
+double FixTriboSPH::smoothing_length_of(int i) const
+{
+  const int itype = atom->type[i];
+  const double rho = mat.adaptive ? density()[i] : mat.rho0[itype];
+  return TriboSPH::smoothing_length(atom_mass(atom, i), rho, mat.eta);
+}
+
+void FixTriboSPH::fill_smoothing_length(int n)
+{
+  const int *type = atom->type;
+  const bool material = has_materials();
+  // fixed h with per-type masses is the type's h (its limit): no cube root per step
+  if (material && !mat.adaptive && !atom->rmass) {
+    for (int i = 0; i < n; i++) hlen[i] = mat.defined[type[i]] ? mat.hlimit[type[i]] : 0.0;
+  } else {
+    for (int i = 0; i < n; i++)
+      hlen[i] = (material && mat.defined[type[i]]) ? smoothing_length_of(i) : 0.0;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pair tribo/sph handed the material over in its init_style (force->init runs before
+   modify->init); fix tribo/heat registers in its init, which may come later
 ------------------------------------------------------------------------- */
 
 void FixTriboSPH::init()
@@ -177,17 +224,17 @@ void FixTriboSPH::init()
                update->integrate_style);
   TriboSPH::require_timestep(lmp, "Fix tribo/sph");
   find_state();
-  if (!sph && evolve)
+  if (!has_materials() && evolve)
     error->all(FLERR, "Fix tribo/sph needs pair style tribo/sph (alone or in a hybrid) to "
                       "integrate the SPH state; without it use 'state no'");
   dtv = update->dt;
-  if (!sph) return;
+  if (!has_materials()) return;
 
   // atoms that were never given a density start at the reference density of their type
   double *rho = density();
   const int *type = atom->type;
   for (int i = 0; i < atom->nlocal; i++)
-    if (rho[i] == 0.0 && sph->has_material(type[i])) rho[i] = sph->reference_density(type[i]);
+    if (rho[i] == 0.0 && has_material(type[i])) rho[i] = reference_density(type[i]);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -213,21 +260,33 @@ void FixTriboSPH::prepare_pass()
 {
   grow_scratch();
   // temperatures and conductivities, where the solid or the contact conducts heat
-  const bool cond = heat && (conduction_on() || (iface && iface->conduction_wanted()));
+  const bool cond = heat && (conduction_on() || !contact_conduction.empty());
   if (cond) heat->fill_conductivity(kappa);
   comm_mode = (stress_on() ? COMM_STRESS : 0) | (cond ? COMM_HEAT : 0);
   comm->forward_comm(this);
 
   const int nall = atom->nlocal + atom->nghost;
-  if (sph) sph->fill_smoothing_length(hlen, nall);
+  fill_smoothing_length(nall);
   // (dS/dt needs no zeroing: the pair writes it for every owned atom)
   for (int i = 0; i < nall; i++) drho[i] = dedt[i] = qext[i] = 0.0;
 }
 
 void FixTriboSPH::setup_pre_force(int /*vflag*/)
 {
+  check_partners();
   check_state(true);
   prepare_pass();
+}
+
+/* ----------------------------------------------------------------------
+   the partners that registered needs, checked once, when every style has been initialised
+------------------------------------------------------------------------- */
+
+void FixTriboSPH::check_partners()
+{
+  if (!contact_conduction.empty() && (!has_materials() || !heat))
+    error->all(FLERR, "Pair style tribo/interface conduction yes needs pair style tribo/sph, "
+                      "fix tribo/sph and fix tribo/heat");
 }
 
 void FixTriboSPH::pre_force(int /*vflag*/)
@@ -421,7 +480,7 @@ void FixTriboSPH::check_state(bool all_read)
   tagint bad = 0;
   for (int i = 0; i < atom->nlocal && !bad; i++) {
     const bool in_group = mask[i] & groupbit;
-    if (!in_group && !(all_read && sph && sph->has_material(type[i]))) continue;
+    if (!in_group && !(all_read && has_material(type[i]))) continue;
     const char *name = nullptr;
     double value = 0.0;
     for (int k = 0; k < 3 && !name; k++) {
@@ -431,7 +490,7 @@ void FixTriboSPH::check_state(bool all_read)
     for (int k = 0; k < 6 && !name; k++)
       if (!std::isfinite(s[i][k])) name = "deviatoric stress", value = s[i][k];
     if (!name && !std::isfinite(e[i])) name = "internal energy", value = e[i];
-    if (!name && sph && sph->has_material(type[i]) && !(rho[i] > 0.0 && std::isfinite(rho[i])))
+    if (!name && has_material(type[i]) && !(rho[i] > 0.0 && std::isfinite(rho[i])))
       name = "density", value = rho[i];
     if (!name && heat_read && !std::isfinite(temp[i])) name = "temperature", value = temp[i];
     if (name) {
@@ -442,8 +501,8 @@ void FixTriboSPH::check_state(bool all_read)
                                   : fmt::format("; the CFL estimate of the stable time step is "
                                                 "{:.6g} (time step {:.6g})",
                                                 cfl_estimate_local(), update->dt));
-    } else if (sph && sph->has_material(type[i]) &&
-               sph->smoothing_length_of(i) > sph->hlimit(type[i]) * (1.0 + 1.0e-12)) {
+    } else if (has_material(type[i]) &&
+               smoothing_length_of(i) > hlimit(type[i]) * (1.0 + 1.0e-12)) {
       bad = atom->tag[i];
       what = fmt::format("Fix tribo/sph: density of atom {} fell to {} at step {}, so its "
                          "smoothing length exceeds the neighbour cutoff; raise pair_style "
@@ -465,16 +524,16 @@ double FixTriboSPH::cfl_estimate_local()
   // the acoustic limit wherever the pair computes SPH forces, also with state no: the
   // pressure and stress of the frozen state still push the atoms (mechanics no: conduction
   // alone, in bodies that another fix moves as a whole)
-  if (!sph || !sph->mechanics_on()) return dtmin;
+  if (!mechanics_on()) return dtmin;
   double **v = atom->v;
   const int *mask = atom->mask;
   const int *type = atom->type;
   const double *rho = density();
   for (int i = 0; i < atom->nlocal; i++) {
-    if (!(mask[i] & groupbit) || !sph->has_material(type[i])) continue;
+    if (!(mask[i] & groupbit) || !has_material(type[i])) continue;
     const double vmag = sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
-    const double c = sph->sound_speed_of(type[i], rho[i]);
-    dtmin = MIN(dtmin, courant * sph->smoothing_length_of(i) / (c + vmag));
+    const double c = sound_speed_of(type[i], rho[i]);
+    dtmin = MIN(dtmin, courant * smoothing_length_of(i) / (c + vmag));
   }
   return dtmin;
 }

@@ -19,15 +19,53 @@ FixStyle(tribo/sph,FixTriboSPH);
 
 namespace LAMMPS_NS {
 
-class PairTriboSPH;
-class PairTriboInterface;
-class FixTriboHeat;
-class FixTriboPT;
+namespace TriboSPH {
 
-// The hub of the TRIBO-SPH styles: it owns the per-atom state and the rates, does the one
-// forward communication per step of what the pairs read of their neighbours, and
-// integrates.  The other styles look up only this fix and attach to it in their init; it
-// looks up no other style.  Data flow of one step: doc/Developer_tribo_sph.rst.
+  // A style that works with the hub registers with it (attach) and is told when the hub is
+  // deleted, after which it must not call it again.
+  class HubClient {
+   public:
+    virtual void release_hub() = 0;
+
+   protected:
+    ~HubClient() = default;    // not deleted through this interface
+  };
+
+  // What pair tribo/sph hands the hub in its init_style: the material of each type and the
+  // settings that the hub and the other styles need (h, sound speed, the kernel's range).
+  // Indexed by type, 1..ntypes.
+  struct Materials {
+    std::vector<int> defined;
+    std::vector<double> rho0, bulk, shear;
+    std::vector<double> hlimit;    // largest h of the type (sets the neighbour cutoff)
+    double eta = 1.2;              // h = eta (m/rho)^(1/3)
+    double kcut = 3.0;             // kernel cutoff in units of h_ij
+    double eps = 0.01;             // r^2 regulariser of the kernel sums
+    bool adaptive = false;         // h from the current density (else from rho0)
+    bool stress = true;            // deviatoric stress evolves
+    bool mechanics = true;         // SPH forces (off: conduction alone)
+    bool conduction = true;        // conduction asked for (acts with a heat model)
+  };
+
+  // What the hub asks of fix tribo/heat at each step, known by this interface only.
+  class HeatModel {
+   public:
+    // conductivity of the owned atoms at their temperature
+    virtual void fill_conductivity(double *kappa) const = 0;
+    // its time-step limit over the local atoms (1e300: none)
+    virtual double dt_estimate_local() const = 0;
+
+   protected:
+    ~HeatModel() = default;    // not deleted through this interface
+  };
+
+}    // namespace TriboSPH
+
+// The hub of the TRIBO-SPH styles: it owns the per-atom state, the rates, the material and
+// the smoothing length, does the one forward communication per step of what the pairs read
+// of their neighbours, and integrates.  The other styles find it with find(), register with
+// it and read from it; it calls none of them, except fix tribo/heat through the HeatModel
+// interface.  Data flow of one step: doc/Developer_tribo_sph.rst.
 class FixTriboSPH : public Fix {
  public:
   FixTriboSPH(class LAMMPS *, int, char **);
@@ -50,25 +88,38 @@ class FixTriboSPH : public Fix {
   void unpack_forward_comm(int, int, double *) override;
   double memory_usage() override;
 
-  // the styles that work with this fix attach in their init and detach when deleted
-  void attach(PairTriboSPH *p) { sph = p; }
-  void attach(PairTriboInterface *p) { iface = p; }
-  void attach(FixTriboHeat *f) { heat = f; }
-  void attach(FixTriboPT *);
-  void detach(const void *);
-  PairTriboSPH *sph_pair() const { return sph; }
-  PairTriboInterface *interface_pair() const { return iface; }
-  FixTriboHeat *heat_fix() const { return heat; }
-  const std::vector<FixTriboPT *> &drives() const { return ptfixes; }
+  // the hub of this LAMMPS instance, or nullptr: the one lookup of the package
+  static FixTriboSPH *find(class LAMMPS *);
+
+  // registration: a client attaches (in its init or init_style) and detaches when deleted;
+  // what it registered goes with it
+  void attach(TriboSPH::HubClient *);
+  void detach(TriboSPH::HubClient *);
+  void set_materials(TriboSPH::HubClient *owner, const TriboSPH::Materials &);
+  void set_heat_model(TriboSPH::HubClient *owner, const TriboSPH::HeatModel *);
+  // contact conduction across an interface (pair tribo/interface conduction yes): the
+  // temperatures and conductivities are communicated, and the partners checked at setup
+  void set_contact_conduction(TriboSPH::HubClient *owner, bool);
 
   // per-atom state, owned and ghost (ghosts filled by this fix's forward communication)
   double *density() const { return atom->dvector[irho]; }
   double **deviatoric_stress() const { return atom->darray[is]; }
   double *internal_energy() const { return atom->dvector[ie]; }
-  // per atom, owned and ghost: conductivity (filled by fix tribo/heat for the owned atoms)
-  // and smoothing length
+  // per atom, owned and ghost, for the current pass: conductivity (from the heat model) and
+  // smoothing length (computed here)
   double *conductivity() const { return kappa; }
   double *smoothing_length() const { return hlen; }
+
+  // the material, as pair tribo/sph handed it over (none without that pair)
+  bool has_materials() const { return mat_owner != nullptr; }
+  bool has_material(int type) const { return mat_owner && mat.defined[type]; }
+  double reference_density(int type) const { return mat.rho0[type]; }
+  double hlimit(int type) const { return mat.hlimit[type]; }
+  double kernel_cutoff() const { return mat.kcut; }
+  double regulariser() const { return mat.eps; }
+  double sound_speed_of(int type, double rho) const;
+  // smoothing length of local or ghost atom i at its current density (adaptive h)
+  double smoothing_length_of(int i) const;
 
   // rates, written by the pair styles (owned atoms; ghosts too before their reverse
   // communication): d rho/dt, du/dt of the SPH solid, dS/dt, and the heat power into each
@@ -80,8 +131,9 @@ class FixTriboSPH : public Fix {
   // specific heating power of local atom i: du/dt of the solid plus the interface's heat
   double heating(int i) const { return dedt[i] + qext[i] / TriboSPH::atom_mass(atom, i); }
 
-  bool stress_on() const;
-  bool conduction_on() const;
+  bool stress_on() const { return mat_owner && mat.stress; }
+  bool mechanics_on() const { return mat_owner && mat.mechanics; }
+  bool conduction_on() const { return mat_owner && heat && mat.conduction; }
   double cfl_estimate();
   double cfl_estimate_local();
 
@@ -95,10 +147,12 @@ class FixTriboSPH : public Fix {
   TriboSPH::PropertyFixes props;
   TriboSPH::RateMemory rates;
 
-  PairTriboSPH *sph;
-  PairTriboInterface *iface;
-  FixTriboHeat *heat;
-  std::vector<FixTriboPT *> ptfixes;
+  std::vector<TriboSPH::HubClient *> clients;
+  TriboSPH::Materials mat;
+  TriboSPH::HubClient *mat_owner;
+  const TriboSPH::HeatModel *heat;
+  TriboSPH::HubClient *heat_owner;
+  std::vector<TriboSPH::HubClient *> contact_conduction;
 
   int nmax;
   double *drho, *dedt, **dsdt, *qext, *kappa, *hlen;
@@ -106,8 +160,10 @@ class FixTriboSPH : public Fix {
 
   void find_state();
   void grow_scratch();
+  void fill_smoothing_length(int n);
   void prepare_pass();
   void store_rates();
+  void check_partners();
   void check_state(bool all_read);
   void set_timestep(double);
 };

@@ -16,13 +16,10 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
-#include "fix_tribo_sph.h"
 #include "force.h"
 #include "memory.h"
-#include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
-#include "pair_tribo_sph.h"
 #include "tribo_sph_kernel.h"
 #include "tribo_sph_physics.h"
 #include "tribo_sph_util.h"
@@ -175,27 +172,19 @@ void PairTriboInterface::init_style()
                       "use 'comm_modify vel yes'");
 
   // the friction heat and contact conduction go to fix tribo/sph where there is one; without
-  // it the springs act alone (forces, and the friction heat's running total)
-  auto sphfixes = modify->get_fix_by_style("^tribo/sph$");
-  fix_sph = sphfixes.empty() ? nullptr : dynamic_cast<FixTriboSPH *>(sphfixes[0]);
-  if (fix_sph) fix_sph->attach(this);
+  // it the springs act alone (forces, and the friction heat's running total).  Contact
+  // conduction needs the hub here; its other partners (pair tribo/sph, fix tribo/heat) the hub
+  // checks at setup, once every style is initialised
+  fix_sph = FixTriboSPH::find(lmp);
   cond_on = conduction_flag;
-  if (cond_on) require_conduction_partners(0);
-  neighbor->add_request(this);
-}
-
-/* ----------------------------------------------------------------------
-   contact conduction reads fix tribo/sph's state, pair tribo/sph's kernel and fix tribo/heat's
-   conductivity; they attach to fix tribo/sph in turn (init_style of this pair, of pair
-   tribo/sph, init of the fixes), so each stage checks what must be there by then:
-   0 fix tribo/sph, 1 and pair tribo/sph, 2 and fix tribo/heat
-------------------------------------------------------------------------- */
-
-void PairTriboInterface::require_conduction_partners(int stage) const
-{
-  if (!fix_sph || (stage >= 1 && !fix_sph->sph_pair()) || (stage >= 2 && !fix_sph->heat_fix()))
+  if (cond_on && !fix_sph)
     error->all(FLERR, "Pair style tribo/interface conduction yes needs pair style tribo/sph, "
                       "fix tribo/sph and fix tribo/heat");
+  if (fix_sph) {
+    fix_sph->attach(this);
+    fix_sph->set_contact_conduction(this, cond_on != 0);
+  }
+  neighbor->add_request(this);
 }
 
 /* ----------------------------------------------------------------------
@@ -208,12 +197,11 @@ double PairTriboInterface::init_one(int i, int j)
     error->all(FLERR, "Pair style tribo/interface: coefficients for types {} {} are not set "
                       "(no mixing: the springs exist only where you ask for them)", i, j);
   cut[i][j] = r0[i][j];
-  if (cond_on) {
-    // every sub-style of a hybrid has run init_style by now: pair tribo/sph is attached
-    require_conduction_partners(1);
-    const PairTriboSPH *sph = fix_sph->sph_pair();
-    const double hmax = MAX(sph->hlimit(i), sph->hlimit(j));
-    cut[i][j] = MAX(cut[i][j], sph->kernel_cutoff() * hmax);
+  // every sub-style of a hybrid has run init_style by now: pair tribo/sph has handed the hub
+  // its material (without it the hub stops the run at setup)
+  if (cond_on && fix_sph->has_materials()) {
+    const double hmax = MAX(fix_sph->hlimit(i), fix_sph->hlimit(j));
+    cut[i][j] = MAX(cut[i][j], fix_sph->kernel_cutoff() * hmax);
   }
   kx[j][i] = kx[i][j];
   ky[j][i] = ky[i][j];
@@ -243,7 +231,6 @@ void PairTriboInterface::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   grow_scratch();
-  if (cond_on) require_conduction_partners(2);
 
   const int nall = atom->nlocal + atom->nghost;
   const int nzero = force->newton_pair ? nall : atom->nlocal;
@@ -343,8 +330,8 @@ template <int EVFLAG, int NEWTON, int RULE, int COND> double PairTriboInterface:
   const double *temp = atom->temperature;
   const double *kappa = COND ? fix_sph->conductivity() : nullptr;
   const double *hlen = COND ? fix_sph->smoothing_length() : nullptr;
-  const double kcut = COND ? fix_sph->sph_pair()->kernel_cutoff() : 0.0;
-  const double eps = COND ? fix_sph->sph_pair()->regulariser() : 0.0;
+  const double kcut = COND ? fix_sph->kernel_cutoff() : 0.0;
+  const double eps = COND ? fix_sph->regulariser() : 0.0;
   const bool dashpot = dash_n > 0.0 || dash_t > 0.0;    // loop-invariant: predicted once
   double power = 0.0;
 
@@ -585,6 +572,24 @@ void *PairTriboInterface::extract(const char *name, int &dim)
   dim = 0;
   if (strcmp(name, "friction_heat") == 0) return (void *) &qtotal.total;
   if (strcmp(name, "dashpot_dt_limit") == 0) return (void *) &dash_dtmax;
+  return nullptr;
+}
+
+/* ----------------------------------------------------------------------
+   per local atom, from the last force evaluation: the interface force (3 columns) and the
+   number of spring contacts, for compute tribo/friction
+------------------------------------------------------------------------- */
+
+void *PairTriboInterface::extract_peratom(const char *name, int &ncol)
+{
+  if (strcmp(name, "interface_force") == 0) {
+    ncol = 3;
+    return (void *) fint;
+  }
+  if (strcmp(name, "contacts") == 0) {
+    ncol = 0;
+    return (void *) ncontact;
+  }
   return nullptr;
 }
 

@@ -12,14 +12,14 @@ PairStyle(tribo/interface,PairTriboInterface);
 #ifndef LMP_PAIR_TRIBO_INTERFACE_H
 #define LMP_PAIR_TRIBO_INTERFACE_H
 
+#include "fix_tribo_sph.h"
 #include "pair.h"
 #include "tribo_sph_util.h"
 
 namespace LAMMPS_NS {
 
-class FixTriboSPH;
-
-class PairTriboInterface : public Pair {
+// its heat goes to fix tribo/sph, where there is one; contact conduction reads the hub's state
+class PairTriboInterface : public Pair, public TriboSPH::HubClient {
  public:
   PairTriboInterface(class LAMMPS *);
   ~PairTriboInterface() override;
@@ -37,17 +37,12 @@ class PairTriboInterface : public Pair {
   void write_data_all(FILE *) override;
   double single(int, int, int, int, double, double, double, double &) override;
   void *extract(const char *, int &) override;
+  void *extract_peratom(const char *, int &) override;
   int pack_reverse_comm(int, int, double *) override;
   void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
 
-  // per local atom, from the last force evaluation
-  double **interface_force() const { return fint; }
-  double *heat_power() const { return qint; }
-  double *contacts() const { return ncontact; }
-  double friction_heat() const { return qtotal.total; }
-  void release_hub() { fix_sph = nullptr; }
-  bool conduction_wanted() const { return conduction_flag != 0; }
+  void release_hub() override { fix_sph = nullptr; }
 
   enum { HEAT_WORK, HEAT_SLIP, HEAT_NONE };
 
@@ -70,7 +65,6 @@ class PairTriboInterface : public Pair {
   void allocate();
   void grow_scratch();
   template <int EVFLAG, int NEWTON, int RULE, int COND> double eval();
-  void require_conduction_partners(int) const;
   void check_dashpot_step();
 };
 

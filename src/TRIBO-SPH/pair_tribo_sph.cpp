@@ -245,12 +245,8 @@ void PairTriboSPH::coeff(int narg, char **arg)
 
 void PairTriboSPH::init_style()
 {
-  auto sphfixes = modify->get_fix_by_style("^tribo/sph$");
-  if (sphfixes.size() != 1)
-    error->all(FLERR, "Pair style tribo/sph needs exactly one fix tribo/sph (found {})",
-               sphfixes.size());
-  fix_sph = dynamic_cast<FixTriboSPH *>(sphfixes[0]);
-  fix_sph->attach(this);
+  fix_sph = FixTriboSPH::find(lmp);
+  if (!fix_sph) error->all(FLERR, "Pair style tribo/sph needs fix tribo/sph");
 
   // conduction alone needs the temperatures and conductivities of fix tribo/heat; without it
   // this pair would compute nothing
@@ -293,6 +289,7 @@ void PairTriboSPH::init_style()
                         "{:.6g}", hgrow, t, kcut * hcut[t], boxmax_seen,
                  MAX(1.0, boxmax_seen / (kcut * h0)));
   }
+  hand_materials();
 
   neighbor->add_request(this);
 }
@@ -309,31 +306,32 @@ double PairTriboSPH::init_one(int i, int j)
 
 /* ---------------------------------------------------------------------- */
 
+/* ----------------------------------------------------------------------
+   the material and the settings the hub and the other styles need, to fix tribo/sph
+------------------------------------------------------------------------- */
+
+void PairTriboSPH::hand_materials()
+{
+  TriboSPH::Materials m;
+  const int np1 = atom->ntypes + 1;
+  m.defined.assign(matflag, matflag + np1);
+  m.rho0.assign(rho0, rho0 + np1);
+  m.bulk.assign(bulk, bulk + np1);
+  m.shear.assign(shear, shear + np1);
+  m.hlimit.assign(hcut, hcut + np1);
+  m.eta = eta;
+  m.kcut = kcut;
+  m.eps = eps;
+  m.adaptive = hmode == HADAPTIVE;
+  m.stress = stress_flag != 0;
+  m.mechanics = mech_flag != 0;
+  m.conduction = conduction_flag != 0;
+  fix_sph->set_materials(this, m);
+}
+
 double PairTriboSPH::sound_speed_of(int type, double rho) const
 {
   return sound_speed(rho, bulk[type], stress_flag ? shear[type] : 0.0);
-}
-
-/* ----------------------------------------------------------------------
-   smoothing length of local or ghost atom i (current density in adaptive mode)
-------------------------------------------------------------------------- */
-
-double PairTriboSPH::smoothing_length_of(int i) const
-{
-  const int itype = atom->type[i];
-  const double rho = (hmode == HADAPTIVE) ? fix_sph->density()[i] : rho0[itype];
-  return smoothing_length(atom_mass(atom, i), rho, eta);
-}
-
-void PairTriboSPH::fill_smoothing_length(double *h, int n) const
-{
-  const int *type = atom->type;
-  // fixed h with per-type masses is the type's h (set in init_style): no cube root per step
-  if (hmode == HFIXED && !atom->rmass) {
-    for (int i = 0; i < n; i++) h[i] = matflag[type[i]] ? hcut[type[i]] : 0.0;
-  } else {
-    for (int i = 0; i < n; i++) h[i] = matflag[type[i]] ? smoothing_length_of(i) : 0.0;
-  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -508,7 +506,7 @@ void PairTriboSPH::eval_range(int ifrom, int ito, const Accum &acc)
         values gathered, what each pair gives j into the pair scratch;
      3. those values added to the j atoms, and the virial, in a scalar sweep.
    A scatter of 14 sums per pair from the SIMD lanes cost more than this scalar sweep on
-   AMD EPYC (bench/performance-notes.md).
+   AMD EPYC (doc/performance.md).
 ------------------------------------------------------------------------- */
 
 template <class T> static inline T *rows(T **a)

@@ -12,15 +12,15 @@ PairStyle(tribo/sph,PairTriboSPH);
 #ifndef LMP_PAIR_TRIBO_SPH_H
 #define LMP_PAIR_TRIBO_SPH_H
 
+#include "fix_tribo_sph.h"
 #include "pair.h"
 
 #include <utility>
 
 namespace LAMMPS_NS {
 
-class FixTriboSPH;
-
-class PairTriboSPH : public Pair {
+// hands its material to fix tribo/sph in init_style and reads the state, h and kappa there
+class PairTriboSPH : public Pair, public TriboSPH::HubClient {
  public:
   PairTriboSPH(class LAMMPS *);
   ~PairTriboSPH() override;
@@ -41,23 +41,7 @@ class PairTriboSPH : public Pair {
   void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
 
-  bool stress_on() const { return stress_flag != 0; }
-  // forces, density and stress rates computed (mechanics yes), or conduction alone
-  bool mechanics_on() const { return mech_flag != 0; }
-  // conduction asked for (it acts where fix tribo/heat is attached to fix tribo/sph)
-  bool conduction_wanted() const { return conduction_flag != 0; }
-  void release_hub() { fix_sph = nullptr; }
-
-  // material of an atom's type, for fix tribo/sph's CFL estimate and state checks
-  double sound_speed_of(int type, double rho) const;
-  double smoothing_length_of(int i) const;
-  // smoothing length of atoms 0..n-1 (owned and ghost), into h
-  void fill_smoothing_length(double *h, int n) const;
-  double hlimit(int type) const { return hcut[type]; }
-  double reference_density(int type) const { return rho0[type]; }
-  bool has_material(int type) const { return matflag[type] != 0; }
-  double kernel_cutoff() const { return kcut; }
-  double regulariser() const { return eps; }
+  void release_hub() override { fix_sph = nullptr; }
 
   enum { HFIXED, HADAPTIVE };
 
@@ -99,6 +83,8 @@ class PairTriboSPH : public Pair {
   };
 
   void allocate();
+  void hand_materials();
+  double sound_speed_of(int type, double rho) const;
   void grow_scratch();
   void free_scratch();
   void prepare_atoms(int);

@@ -8,7 +8,7 @@
 // Stateless and inline so that tests can check it alone and the pair loop pays no call.
 // With AVX-512 the pair loop runs on SIMD lanes (TRIBO_SPH_SIMD) and the kernel's
 // exponential is exp_neg below, which vectorises; elsewhere the loop is scalar, where the
-// C library's exp is faster (measured: bench/performance-notes.md).
+// C library's exp is faster (measured: doc/performance.md).
 
 #ifndef LMP_TRIBO_SPH_KERNEL_H
 #define LMP_TRIBO_SPH_KERNEL_H

@@ -9,7 +9,7 @@
 // neighbour list holds the skin too (about 12 % of the entries in the reference block),
 // which then costs nothing in the pair terms.  A scalar loop without a branch: an AVX-512
 // form (gathers, one compare, compress into registers) was slower on AMD EPYC
-// (bench/performance-notes.md).
+// (doc/performance.md).
 
 #ifndef LMP_TRIBO_SPH_NEIGH_H
 #define LMP_TRIBO_SPH_NEIGH_H
