@@ -10,7 +10,8 @@
 # on 1 rank x 2 OpenMP threads; then the knob studies (bench/knobs: heat and wave, and the
 # paper's scene), then the main job (README command 1, timed, and its accuracy over the
 # whole slide against a reference run: bench/main_job_accuracy.py).
-# bench/performance-notes.md (hand-written) is appended.
+# The hand-written notes at the end of doc/performance.md (below its marker line) are kept
+# there, below the regenerated tables.
 #   bench/run-bench.sh [rounds (3)] [steps per run (50)]
 #   BENCH_SCALING=0 BENCH_KNOBS=0 bench/run-bench.sh ...   side by side only
 #   BENCH_SIDE=0 BENCH_SCALING=0 bench/run-bench.sh          append the knob studies only
@@ -30,6 +31,24 @@ speed_of() {
   grep -oE '[0-9.]+ [kM]atom-step/s' <<<"$1" | awk '{print ($2 ~ /^M/) ? $1 * 1000 : $1; exit}'
 }
 cd "$top/bench"
+# the hand-written notes: taken out of doc/performance.md now (the sections below append to it)
+# and put back below them at the end, or when the script stops early
+notes_start='^<!-- The notes below are hand-written'
+notes=$(mktemp)
+sed -n "/$notes_start/,\$p" "$top/doc/performance.md" > "$notes"
+if [ ! -s "$notes" ]; then
+  echo "run-bench: doc/performance.md has no notes marker line ('<!-- The notes below are hand-written ...'); stopping so as not to lose them" >&2
+  exit 1
+fi
+sed -i "/$notes_start/,\$d" "$top/doc/performance.md"
+restore_notes() {
+  [ -s "$notes" ] || return 0
+  # one blank line between the tables and the notes
+  [ -z "$(tail -n 1 "$top/doc/performance.md")" ] || echo >> "$top/doc/performance.md"
+  cat "$notes" >> "$top/doc/performance.md"
+  rm -f "$notes"
+}
+trap restore_notes EXIT
 declare -A runs=(
   [tribo-stress-cond]="in.tribo -var stress elastic -var cond yes"
   [tribo-stress]="in.tribo -var stress elastic -var cond no"
@@ -270,7 +289,5 @@ if [ "${BENCH_MAIN:-1}" = 1 ]; then
   } >> "$top/doc/performance.md"
   rm -rf "$main" "${other:-}" "$study"
 fi
-if [ -f "$top/bench/performance-notes.md" ]; then
-  { echo; cat "$top/bench/performance-notes.md"; } >> "$top/doc/performance.md"
-fi
+restore_notes
 echo "run-bench: wrote doc/performance.md"
