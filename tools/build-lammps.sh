@@ -31,7 +31,7 @@ opts=(
   -D PKG_PLUGIN=on -D PKG_OPENMP=on
   -D PKG_MACHDYN=on -D DOWNLOAD_EIGEN3=no
   -D PKG_SPH=on -D PKG_RHEO=on -D PKG_BPM=on
-  -D PKG_EXTRA-PAIR=on -D PKG_EXTRA-FIX=on -D PKG_GRANULAR=on -D PKG_RIGID=on
+  -D PKG_EXTRA-PAIR=on -D PKG_EXTRA-FIX=on -D PKG_GRANULAR=on
   -D "LAPACK_LIBRARIES=$libdir/liblapack.so;$libdir/libblas.so"
   -D "BLAS_LIBRARIES=$libdir/libblas.so"
   -D "CMAKE_SHARED_LINKER_FLAGS=-Wl,--no-as-needed -llapack -lblas"
@@ -109,9 +109,12 @@ cmake --install "$work/build" >&2
 mkdir -p "$prefix/share/lammps"
 cp -a "$srcdir/src" "$prefix/share/lammps/src"
 cp -a "$srcdir/cmake" "$prefix/share/lammps/cmake"
-"$prefix/bin/lmp" -h | grep -q "$lmpdate" ||
+# (the help text in a variable, and no grep -q in a pipe: closing the pipe early would make
+# the writer die of SIGPIPE, which pipefail reports as a failure)
+help=$("$prefix/bin/lmp" -h)
+grep -q "$lmpdate" <<<"$help" ||
   { echo "build-lammps: the installed lmp does not report $lmpdate" >&2; exit 1; }
-"$prefix/bin/lmp" -h | sed -n '/Installed packages:/,/^List of individual/p' | grep -qw PLUGIN ||
+sed -n '/Installed packages:/,/^List of individual/p' <<<"$help" | grep -w PLUGIN >/dev/null ||
   { echo "build-lammps: the installed lmp lacks the PLUGIN package" >&2; exit 1; }
 printf '%s\n' "$pkgver" "${opts[@]}" > "$prefix/.complete"
 echo "build-lammps: installed LAMMPS $lmpdate into $prefix" >&2
