@@ -20,6 +20,7 @@
 #include "memory.h"
 #include "neigh_list.h"
 #include "neighbor.h"
+#include "tribo_sph_dispatch.h"
 #include "tribo_sph_kernel.h"
 #include "tribo_sph_physics.h"
 #include "tribo_sph_util.h"
@@ -42,7 +43,8 @@ PairTriboInterface::PairTriboInterface(LAMMPS *lmp) :
   writedata = 1;
   // single() is a central force: it exists for isotropic springs only, and reports no energy
   no_virial_fdotr_compute = 1;
-  comm_reverse = 5;
+  comm_reverse = 0;
+  for (int w : SUM_WIDTH) comm_reverse += w;
   // compute pair tribo/interface: [1] friction power, [2] friction heat so far
   nextra = 2;
   pvector = new double[nextra];
@@ -239,34 +241,14 @@ void PairTriboInterface::compute(int eflag, int vflag)
     qint[i] = ncontact[i] = 0.0;
   }
 
-  const int key = (evflag ? 16 : 0) | (force->newton_pair ? 8 : 0) | (heat_rule << 1) | cond_on;
+  // one instantiation per combination of tallying, newton, heat rule and conduction
+  const int key = (((evflag ? 1 : 0) * 2 + (force->newton_pair ? 1 : 0)) * 3 + heat_rule) * 2 +
+      (cond_on ? 1 : 0);
   double power = 0.0;
-  switch (key) {
-    case 0: power = eval<0, 0, HEAT_WORK, 0>(); break;
-    case 1: power = eval<0, 0, HEAT_WORK, 1>(); break;
-    case 2: power = eval<0, 0, HEAT_SLIP, 0>(); break;
-    case 3: power = eval<0, 0, HEAT_SLIP, 1>(); break;
-    case 4: power = eval<0, 0, HEAT_NONE, 0>(); break;
-    case 5: power = eval<0, 0, HEAT_NONE, 1>(); break;
-    case 8: power = eval<0, 1, HEAT_WORK, 0>(); break;
-    case 9: power = eval<0, 1, HEAT_WORK, 1>(); break;
-    case 10: power = eval<0, 1, HEAT_SLIP, 0>(); break;
-    case 11: power = eval<0, 1, HEAT_SLIP, 1>(); break;
-    case 12: power = eval<0, 1, HEAT_NONE, 0>(); break;
-    case 13: power = eval<0, 1, HEAT_NONE, 1>(); break;
-    case 16: power = eval<1, 0, HEAT_WORK, 0>(); break;
-    case 17: power = eval<1, 0, HEAT_WORK, 1>(); break;
-    case 18: power = eval<1, 0, HEAT_SLIP, 0>(); break;
-    case 19: power = eval<1, 0, HEAT_SLIP, 1>(); break;
-    case 20: power = eval<1, 0, HEAT_NONE, 0>(); break;
-    case 21: power = eval<1, 0, HEAT_NONE, 1>(); break;
-    case 24: power = eval<1, 1, HEAT_WORK, 0>(); break;
-    case 25: power = eval<1, 1, HEAT_WORK, 1>(); break;
-    case 26: power = eval<1, 1, HEAT_SLIP, 0>(); break;
-    case 27: power = eval<1, 1, HEAT_SLIP, 1>(); break;
-    case 28: power = eval<1, 1, HEAT_NONE, 0>(); break;
-    default: power = eval<1, 1, HEAT_NONE, 1>(); break;
-  }
+  TriboSPH::dispatch<24>(key, [&](auto k) {
+    constexpr int K = decltype(k)::value;
+    power = eval<K / 12, (K / 6) % 2, (K / 2) % 3, K % 2>();
+  });
   if (force->newton_pair) comm->reverse_comm(this);
   if (update->setupflag && (dash_n > 0.0 || dash_t > 0.0)) check_dashpot_step();
   if (fix_sph) {
@@ -424,28 +406,27 @@ template <int EVFLAG, int NEWTON, int RULE, int COND> double PairTriboInterface:
 
 int PairTriboInterface::pack_reverse_comm(int n, int first, double *buf)
 {
-  int m = 0;
-  for (int i = first; i < first + n; i++) {
-    buf[m++] = fint[i][0];
-    buf[m++] = fint[i][1];
-    buf[m++] = fint[i][2];
-    buf[m++] = qint[i];
-    buf[m++] = ncontact[i];
-  }
-  return m;
+  double *sum[NSUMS];
+  sum_arrays(sum);
+  return TriboSPH::pack_sums(sum, SUM_WIDTH, NSUMS, n, first, buf);
 }
 
 void PairTriboInterface::unpack_reverse_comm(int n, int *list, double *buf)
 {
-  int m = 0;
-  for (int k = 0; k < n; k++) {
-    const int j = list[k];
-    fint[j][0] += buf[m++];
-    fint[j][1] += buf[m++];
-    fint[j][2] += buf[m++];
-    qint[j] += buf[m++];
-    ncontact[j] += buf[m++];
-  }
+  double *sum[NSUMS];
+  sum_arrays(sum);
+  TriboSPH::unpack_sums(sum, SUM_WIDTH, NSUMS, n, list, buf);
+}
+
+/* ----------------------------------------------------------------------
+   the per-atom sums of the pass (SUM_*), where they live
+------------------------------------------------------------------------- */
+
+void PairTriboInterface::sum_arrays(double **sum) const
+{
+  sum[SUM_F] = fint ? fint[0] : nullptr;
+  sum[SUM_Q] = qint;
+  sum[SUM_N] = ncontact;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -44,6 +44,12 @@ class PairTriboInterface : public Pair, public TriboSPH::HubClient {
 
   void release_hub() override { fix_sph = nullptr; }
 
+  // the per-atom sums of one pass, declared once (reverse communication follows the list):
+  // the interface force, the heat power, the number of spring contacts
+  enum { SUM_F, SUM_Q, SUM_N, NSUMS };
+  static constexpr int SUM_WIDTH[NSUMS] = {3, 1, 1};
+  void sum_arrays(double **sum) const;
+
   enum { HEAT_WORK, HEAT_SLIP, HEAT_NONE };
 
  protected:

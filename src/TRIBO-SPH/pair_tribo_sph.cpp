@@ -18,6 +18,7 @@
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
+#include "tribo_sph_dispatch.h"
 #include "tribo_sph_kernel.h"
 #include "tribo_sph_neigh.h"
 #include "tribo_sph_physics.h"
@@ -60,7 +61,7 @@ PairTriboSPH::PairTriboSPH(LAMMPS *lmp) :
   conduction_flag = 1;
   mech_flag = 1;
 
-  comm_reverse = 11;
+  comm_reverse = sum_values();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -411,9 +412,31 @@ void PairTriboSPH::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   start_pass();
-  Accum acc = {atom->f, drho, dedt, lgrad, virial, vatom};
+  Accum acc = {atom->f, {}, virial, vatom};
+  sum_arrays(acc.sum);
   eval_range(0, list->inum, acc);
   finish_rates();
+}
+
+/* ----------------------------------------------------------------------
+   the sums of one pass (SUM_*): where they live, and their size per atom
+------------------------------------------------------------------------- */
+
+void PairTriboSPH::sum_arrays(double **sum) const
+{
+  sum[SUM_DRHO] = drho;
+  sum[SUM_DEDT] = dedt;
+  sum[SUM_L] = (stress_flag && lgrad) ? lgrad[0] : nullptr;
+  for (int s = 0; s < NSUMS; s++)
+    if (!sum_on(s)) sum[s] = nullptr;
+}
+
+int PairTriboSPH::sum_values() const
+{
+  int n = 0;
+  for (int s = 0; s < NSUMS; s++)
+    if (sum_on(s)) n += SUM_WIDTH[s];
+  return n;
 }
 
 /* ----------------------------------------------------------------------
@@ -434,6 +457,7 @@ void PairTriboSPH::start_pass()
   const int nall = atom->nlocal + atom->nghost;
   const int nzero = force->newton_pair ? nall : atom->nlocal;
   prepare_atoms(nall);
+  // (the hub zeroed its rates, d rho/dt and du/dt, in pre_force)
   if (stress_flag)
     for (int i = 0; i < nzero; i++)
       for (int k = 0; k < 9; k++) lgrad[i][k] = 0.0;
@@ -460,24 +484,9 @@ void PairTriboSPH::finish_rates()
 }
 
 /* ----------------------------------------------------------------------
-   the switched-off physics costs nothing: one instantiation per combination
+   the switched-off physics costs nothing: one instantiation per combination (bit 4: evflag,
+   3: stress, 2: heat, 1: newton, 0: artificial stress), chosen by TriboSPH::dispatch
 ------------------------------------------------------------------------- */
-
-template <int KEY>
-void PairTriboSPH::eval_key(PairTriboSPH *p, int ifrom, int ito, const Accum &acc)
-{
-  p->eval<(KEY >> 4) & 1, (KEY >> 3) & 1, (KEY >> 2) & 1, (KEY >> 1) & 1, KEY & 1, 1>(ifrom, ito,
-                                                                                    acc);
-}
-
-template <int... KEYS>
-void PairTriboSPH::eval_dispatch(std::integer_sequence<int, KEYS...>, int key, int ifrom, int ito,
-                                 const Accum &acc)
-{
-  using Fn = void (*)(PairTriboSPH *, int, int, const Accum &);
-  static constexpr Fn table[] = {&PairTriboSPH::eval_key<KEYS>...};
-  table[key](this, ifrom, ito, acc);
-}
 
 void PairTriboSPH::eval_range(int ifrom, int ito, const Accum &acc)
 {
@@ -492,7 +501,10 @@ void PairTriboSPH::eval_range(int ifrom, int ito, const Accum &acc)
   }
   const int key = (evflag ? 16 : 0) | (stress_flag ? 8 : 0) | (heat_on ? 4 : 0) |
       (force->newton_pair ? 2 : 0) | (astress > 0.0 ? 1 : 0);
-  eval_dispatch(std::make_integer_sequence<int, 32>(), key, ifrom, ito, acc);
+  TriboSPH::dispatch<32>(key, [&](auto k) {
+    constexpr int K = decltype(k)::value;
+    eval<(K >> 4) & 1, (K >> 3) & 1, (K >> 2) & 1, (K >> 1) & 1, K & 1, 1>(ifrom, ito, acc);
+  });
 }
 
 /* ----------------------------------------------------------------------
@@ -503,35 +515,198 @@ void PairTriboSPH::eval_range(int ifrom, int ito, const Accum &acc)
      1. the neighbours inside the kernel support, compacted with their separation and h_ij
         (tribo_sph_neigh.h), so that the list's skin costs nothing below;
      2. the pair terms (on SIMD lanes with TRIBO_SPH_SIMD): i's sums as reductions, j's
-        values gathered, what each pair gives j into the pair scratch;
-     3. those values added to the j atoms, and the virial, in a scalar sweep.
+        values gathered, what each pair gives j into the pair scratch (pair_terms);
+     3. those values added to the j atoms, and the virial, in a scalar sweep (scatter).
    A scatter of 14 sums per pair from the SIMD lanes cost more than this scalar sweep on
    AMD EPYC (doc/performance.md).
 ------------------------------------------------------------------------- */
 
-template <class T> static inline T *rows(T **a)
+namespace {
+
+template <class T> inline T *rows(T **a)
 {
   return a ? a[0] : nullptr;
 }
 
-// columns of the pair scratch: sweep 1 writes the first five, sweep 2 the others
+// The columns of the pair scratch, one value per compacted neighbour: sweep 1 writes the
+// first five, sweep 2 the others, sweep 3 reads them.  A term that gives j a new value adds
+// its column here.
 enum { CDX = 0, CDY, CDZ, CRSQ, CH, CFX, CFY, CFZ, CDRHO, CDE, CVX, CVY, CVZ, CGX, CGY, CGZ, NCOL };
+
+struct Scratch {
+  int *js;
+  double *col[NCOL];
+};
+
+// what sweep 2 reads of atom i, loaded once per atom
+struct AtomI {
+  double vx, vy, vz, c, m, rho, vol, k, t, a[6], r[6], dp;
+};
+
+// what atom i gathers in sweep 2
+struct SumsI {
+  double f[3], drho, de, l[9];
+};
+
+// per-atom and per-type data that the sweeps read
+struct PassData {
+  const double *x, *v, *pr, *ap;
+  double va, vb, eps;
+};
+
+// sweep 2: the pair terms of atom i with its n compacted neighbours
+template <int STRESS, int HEAT, int ASTRESS, int MECH>
+inline void pair_terms(const PassData &d, const AtomI &ai, int n, const Scratch &sc, SumsI &out)
+{
+  const int *const js = sc.js;
+  const double *const cdx = sc.col[CDX], *const cdy = sc.col[CDY], *const cdz = sc.col[CDZ],
+               *const crsq = sc.col[CRSQ], *const ch = sc.col[CH];
+  double *const cfx = sc.col[CFX], *const cfy = sc.col[CFY], *const cfz = sc.col[CFZ],
+         *const cdrho = sc.col[CDRHO], *const cde = sc.col[CDE], *const cvx = sc.col[CVX],
+         *const cvy = sc.col[CVY], *const cvz = sc.col[CVZ], *const cgx = sc.col[CGX],
+         *const cgy = sc.col[CGY], *const cgz = sc.col[CGZ];
+  const double *const v = d.v, *const pr = d.pr, *const ap = d.ap;
+  const double vxi = ai.vx, vyi = ai.vy, vzi = ai.vz, ci = ai.c, mi = ai.m, rhoi = ai.rho,
+               voli = ai.vol, ki = ai.k, ti = ai.t;
+  const double a0i = ai.a[0], a1i = ai.a[1], a2i = ai.a[2], a3i = ai.a[3], a4i = ai.a[4],
+               a5i = ai.a[5];
+  const double r0i = ai.r[0], r1i = ai.r[1], r2i = ai.r[2], r3i = ai.r[3], r4i = ai.r[4],
+               r5i = ai.r[5], dpi = ai.dp;
+  const double va = d.va, vb = d.vb, ve = d.eps;
+
+  double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, dei = 0.0;
+  // L_i as scalars: SIMD reductions over arrays do not vectorise here
+  double l0 = 0.0, l1 = 0.0, l2 = 0.0, l3 = 0.0, l4 = 0.0, l5 = 0.0, l6 = 0.0, l7 = 0.0,
+         l8 = 0.0;
+#pragma omp simd if(simd : TRIBO_SPH_SIMD) \
+    reduction(+ : fxi, fyi, fzi, drhoi, dei, l0, l1, l2, l3, l4, l5, l6, l7, l8)
+  for (int k = 0; k < n; k++) {
+    // scalars only: a local array in the body would become a per-lane array in memory;
+    // int offsets, which gathers take (they overflow only past 1.6e8 atoms per rank)
+    const int j = js[k];
+    const int jp = NPREP * j;
+    const double dx = cdx[k], dy = cdy[k], dz = cdz[k], rsq = crsq[k], hij = ch[k];
+    const double fk = kernel_f_inv(rsq, 1.0 / hij);    // grad_i W_ij = fk * dx
+    const double mj = pr[jp + PM], rhoj = pr[jp + PRHO];
+    double dej = 0.0;
+    if (MECH) {
+      const double dvx = vxi - v[3 * j], dvy = vyi - v[3 * j + 1], dvz = vzi - v[3 * j + 2];
+      const double vdotr = dvx * dx + dvy * dy + dvz * dz;
+      const double piij = monaghan_pi(vdotr, rsq, hij, 0.5 * (ci + pr[jp + PC]),
+                                      0.5 * (rhoi + rhoj), va, vb, ve);
+
+      // T_ij . grad_i W with T_ij = A_i + A_j - Pi_ij I
+      double sxx = a0i + pr[jp + PA0] - piij, syy = a1i + pr[jp + PA0 + 1] - piij,
+             szz = a2i + pr[jp + PA0 + 2] - piij, sxy = a3i + pr[jp + PA0 + 3],
+             sxz = a4i + pr[jp + PA0 + 4], syz = a5i + pr[jp + PA0 + 5];
+      if (ASTRESS) {
+        // (R_i + R_j) f^4, f = W(r) / W(mean spacing): strongest between close pairs
+        const int ja = NAPREP * j;
+        const double dp = 0.5 * (dpi + ap[ja + ADP]);
+        const double fw = kernel_w_rsq(rsq, hij) / kernel_w_rsq(dp * dp, hij);
+        const double f4 = (fw * fw) * (fw * fw);
+        sxx += f4 * (r0i + ap[ja + AR0]);
+        syy += f4 * (r1i + ap[ja + AR0 + 1]);
+        szz += f4 * (r2i + ap[ja + AR0 + 2]);
+        sxy += f4 * (r3i + ap[ja + AR0 + 3]);
+        sxz += f4 * (r4i + ap[ja + AR0 + 4]);
+        syz += f4 * (r5i + ap[ja + AR0 + 5]);
+      }
+      const double tgx = fk * (sxx * dx + sxy * dy + sxz * dz);
+      const double tgy = fk * (sxy * dx + syy * dy + syz * dz);
+      const double tgz = fk * (sxz * dx + syz * dy + szz * dz);
+
+      const double mm = mi * mj;
+      const double fx = mm * tgx, fy = mm * tgy, fz = mm * tgz;
+      fxi += fx;
+      fyi += fy;
+      fzi += fz;
+      cfx[k] = fx;
+      cfy[k] = fy;
+      cfz[k] = fz;
+
+      const double frho = fk * vdotr;
+      const double work = -0.5 * (dvx * tgx + dvy * tgy + dvz * tgz);
+      drhoi += mj * frho;
+      dei += mj * work;
+      dej = mi * work;
+      cdrho[k] = mi * frho;
+
+      // L_i -= V_j (v_i - v_j) (x) grad_i W (and sweep 3 the same with V_i for j)
+      if (STRESS) {
+        const double gx = fk * dx, gy = fk * dy, gz = fk * dz;
+        const double volj = pr[jp + PVOL];
+        const double wx = volj * dvx, wy = volj * dvy, wz = volj * dvz;
+        l0 -= wx * gx;
+        l1 -= wx * gy;
+        l2 -= wx * gz;
+        l3 -= wy * gx;
+        l4 -= wy * gy;
+        l5 -= wy * gz;
+        l6 -= wz * gx;
+        l7 -= wz * gy;
+        l8 -= wz * gz;
+        cvx[k] = voli * dvx;
+        cvy[k] = voli * dvy;
+        cvz[k] = voli * dvz;
+        cgx[k] = gx;
+        cgy[k] = gy;
+        cgz[k] = gz;
+      }
+    }
+    if (HEAT) {
+      const double q = conduction_rate(pair_conductivity(ki, pr[jp + PK]), ti - pr[jp + PT], fk,
+                                       rsq, hij, rhoi, rhoj, ve);
+      dei += mj * q;
+      dej -= mi * q;
+    }
+    cde[k] = dej;
+  }
+  out = {{fxi, fyi, fzi}, drhoi, dei, {l0, l1, l2, l3, l4, l5, l6, l7, l8}};
+}
+
+// sweep 3, the part for the j atoms: what each pair gave j, added to j's sums
+template <int STRESS, int NEWTON, int MECH>
+inline void scatter(int n, int nlocal, const Scratch &sc, double *f, double *const *sum)
+{
+  double *const drho = sum[PairTriboSPH::SUM_DRHO], *const dedt = sum[PairTriboSPH::SUM_DEDT],
+                *const lgrad = sum[PairTriboSPH::SUM_L];
+  for (int k = 0; k < n; k++) {
+    const int j = sc.js[k];
+    if (!(NEWTON || j < nlocal)) continue;
+    if (MECH) {
+      f[3 * j] -= sc.col[CFX][k];
+      f[3 * j + 1] -= sc.col[CFY][k];
+      f[3 * j + 2] -= sc.col[CFZ][k];
+      drho[j] += sc.col[CDRHO][k];
+    }
+    dedt[j] += sc.col[CDE][k];
+    if (STRESS) {
+      const double wx = sc.col[CVX][k], wy = sc.col[CVY][k], wz = sc.col[CVZ][k];
+      const double gx = sc.col[CGX][k], gy = sc.col[CGY][k], gz = sc.col[CGZ][k];
+      double *lj = lgrad + 9 * j;
+      lj[0] -= wx * gx;
+      lj[1] -= wx * gy;
+      lj[2] -= wx * gz;
+      lj[3] -= wy * gx;
+      lj[4] -= wy * gy;
+      lj[5] -= wy * gz;
+      lj[6] -= wz * gx;
+      lj[7] -= wz * gy;
+      lj[8] -= wz * gz;
+    }
+  }
+}
+
+}    // namespace
 
 template <int EVFLAG, int STRESS, int HEAT, int NEWTON, int ASTRESS, int MECH>
 void PairTriboSPH::eval(int ifrom, int ito, const Accum &acc)
 {
-  const double *const x = rows(atom->x);
-  const double *const v = rows(atom->v);
-  const double *const pr = rows(prep);
-  const double *const ap = rows(aprep);
+  const PassData d = {rows(atom->x), rows(atom->v), rows(prep), rows(aprep), visc_a, visc_b, eps};
   double *const f = rows(acc.f);
-  double *const drho = acc.drho;
-  double *const dedt = acc.dedt;
-  double *const lgrad = rows(acc.lgrad);
   const int nlocal = atom->nlocal;
   const double kcutsq = kcut * kcut;
-  const double va = visc_a, vb = visc_b, ve = eps;
-
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
@@ -541,179 +716,45 @@ void PairTriboSPH::eval(int ifrom, int ito, const Accum &acc)
   for (int ii = ifrom; ii < ito; ii++) cap = MAX(cap, numneigh[ilist[ii]]);
   std::vector<int> jidx(cap);
   std::vector<double> scratch((size_t) NCOL * cap);
-  int *const js = jidx.data();
-  double *const c = scratch.data();
-  double *const cdx = c + CDX * cap, *const cdy = c + CDY * cap, *const cdz = c + CDZ * cap,
-                *const crsq = c + CRSQ * cap, *const ch = c + CH * cap, *const cfx = c + CFX * cap,
-                *const cfy = c + CFY * cap, *const cfz = c + CFZ * cap,
-                *const cdrho = c + CDRHO * cap, *const cde = c + CDE * cap,
-                *const cvx = c + CVX * cap, *const cvy = c + CVY * cap, *const cvz = c + CVZ * cap,
-                *const cgx = c + CGX * cap, *const cgy = c + CGY * cap, *const cgz = c + CGZ * cap;
-  const Compacted cols = {js, cdx, cdy, cdz, crsq, ch};
+  Scratch sc;
+  sc.js = jidx.data();
+  for (int c = 0; c < NCOL; c++) sc.col[c] = scratch.data() + (size_t) c * cap;
+  const Compacted cols = {sc.js, sc.col[CDX], sc.col[CDY], sc.col[CDZ], sc.col[CRSQ], sc.col[CH]};
 
   for (int ii = ifrom; ii < ito; ii++) {
     const int i = ilist[ii];
-    const double *pi = pr + (bigint) NPREP * i;
-    const double xi = x[3 * i], yi = x[3 * i + 1], zi = x[3 * i + 2];
-    const double vxi = v[3 * i], vyi = v[3 * i + 1], vzi = v[3 * i + 2];
-    const double hi = pi[PH], ci = pi[PC], mi = pi[PM], rhoi = pi[PRHO], voli = pi[PVOL];
-    const double a0i = pi[PA0], a1i = pi[PA0 + 1], a2i = pi[PA0 + 2], a3i = pi[PA0 + 3],
-                 a4i = pi[PA0 + 4], a5i = pi[PA0 + 5];
-    const double ki = HEAT ? pi[PK] : 0.0, ti = HEAT ? pi[PT] : 0.0;
-    // i's artificial stress and spacing, hoisted (a load of them per pair keeps GCC scalar)
-    const double *ai = ASTRESS ? ap + (bigint) NAPREP * i : nullptr;
-    const double r0i = ASTRESS ? ai[AR0] : 0.0, r1i = ASTRESS ? ai[AR0 + 1] : 0.0,
-                 r2i = ASTRESS ? ai[AR0 + 2] : 0.0, r3i = ASTRESS ? ai[AR0 + 3] : 0.0,
-                 r4i = ASTRESS ? ai[AR0 + 4] : 0.0, r5i = ASTRESS ? ai[AR0 + 5] : 0.0,
-                 dpi = ASTRESS ? ai[ADP] : 0.0;
-
-    // sweep 1
-    const int n = compact_neighbours(firstneigh[i], numneigh[i], NEIGHMASK, x, pr + PH, NPREP, xi,
-                                     yi, zi, hi, kcutsq, cols);
-
-    // sweep 2
-    double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, dei = 0.0;
-    // L_i as scalars: SIMD reductions over arrays do not vectorise here
-    double l0 = 0.0, l1 = 0.0, l2 = 0.0, l3 = 0.0, l4 = 0.0, l5 = 0.0, l6 = 0.0, l7 = 0.0,
-           l8 = 0.0;
-#pragma omp simd if(simd : TRIBO_SPH_SIMD) \
-    reduction(+ : fxi, fyi, fzi, drhoi, dei, l0, l1, l2, l3, l4, l5, l6, l7, l8)
-    for (int k = 0; k < n; k++) {
-      // scalars only: a local array in the body would become a per-lane array in memory;
-      // int offsets, which gathers take (they overflow only past 1.6e8 atoms per rank)
-      const int j = js[k];
-      const int jp = NPREP * j;
-      const double dx = cdx[k], dy = cdy[k], dz = cdz[k], rsq = crsq[k], hij = ch[k];
-      const double fk = kernel_f_inv(rsq, 1.0 / hij);    // grad_i W_ij = fk * dx
-      const double mj = pr[jp + PM], rhoj = pr[jp + PRHO];
-      double dej = 0.0;
-      if (MECH) {
-        const double dvx = vxi - v[3 * j], dvy = vyi - v[3 * j + 1], dvz = vzi - v[3 * j + 2];
-        const double vdotr = dvx * dx + dvy * dy + dvz * dz;
-        const double piij = monaghan_pi(vdotr, rsq, hij, 0.5 * (ci + pr[jp + PC]),
-                                        0.5 * (rhoi + rhoj), va, vb, ve);
-
-        // T_ij . grad_i W with T_ij = A_i + A_j - Pi_ij I
-        double sxx = a0i + pr[jp + PA0] - piij, syy = a1i + pr[jp + PA0 + 1] - piij,
-               szz = a2i + pr[jp + PA0 + 2] - piij, sxy = a3i + pr[jp + PA0 + 3],
-               sxz = a4i + pr[jp + PA0 + 4], syz = a5i + pr[jp + PA0 + 5];
-        if (ASTRESS) {
-          // (R_i + R_j) f^4, f = W(r) / W(mean spacing): strongest between close pairs
-          const int ja = NAPREP * j;
-          const double dp = 0.5 * (dpi + ap[ja + ADP]);
-          const double fw = kernel_w_rsq(rsq, hij) / kernel_w_rsq(dp * dp, hij);
-          const double f4 = (fw * fw) * (fw * fw);
-          sxx += f4 * (r0i + ap[ja + AR0]);
-          syy += f4 * (r1i + ap[ja + AR0 + 1]);
-          szz += f4 * (r2i + ap[ja + AR0 + 2]);
-          sxy += f4 * (r3i + ap[ja + AR0 + 3]);
-          sxz += f4 * (r4i + ap[ja + AR0 + 4]);
-          syz += f4 * (r5i + ap[ja + AR0 + 5]);
-        }
-        const double tgx = fk * (sxx * dx + sxy * dy + sxz * dz);
-        const double tgy = fk * (sxy * dx + syy * dy + syz * dz);
-        const double tgz = fk * (sxz * dx + syz * dy + szz * dz);
-
-        const double mm = mi * mj;
-        const double fx = mm * tgx, fy = mm * tgy, fz = mm * tgz;
-        fxi += fx;
-        fyi += fy;
-        fzi += fz;
-        cfx[k] = fx;
-        cfy[k] = fy;
-        cfz[k] = fz;
-
-        const double frho = fk * vdotr;
-        const double work = -0.5 * (dvx * tgx + dvy * tgy + dvz * tgz);
-        drhoi += mj * frho;
-        dei += mj * work;
-        dej = mi * work;
-        cdrho[k] = mi * frho;
-
-        // L_i -= V_j (v_i - v_j) (x) grad_i W (and sweep 3 the same with V_i for j)
-        if (STRESS) {
-          const double gx = fk * dx, gy = fk * dy, gz = fk * dz;
-          const double volj = pr[jp + PVOL];
-          const double wx = volj * dvx, wy = volj * dvy, wz = volj * dvz;
-          l0 -= wx * gx;
-          l1 -= wx * gy;
-          l2 -= wx * gz;
-          l3 -= wy * gx;
-          l4 -= wy * gy;
-          l5 -= wy * gz;
-          l6 -= wz * gx;
-          l7 -= wz * gy;
-          l8 -= wz * gz;
-          cvx[k] = voli * dvx;
-          cvy[k] = voli * dvy;
-          cvz[k] = voli * dvz;
-          cgx[k] = gx;
-          cgy[k] = gy;
-          cgz[k] = gz;
-        }
-      }
-      if (HEAT) {
-        const double q = conduction_rate(pair_conductivity(ki, pr[jp + PK]), ti - pr[jp + PT], fk,
-                                         rsq, hij, rhoi, rhoj, ve);
-        dei += mj * q;
-        dej -= mi * q;
-      }
-      cde[k] = dej;
+    const double *pi = d.pr + (bigint) NPREP * i;
+    const double *ari = ASTRESS ? d.ap + (bigint) NAPREP * i : nullptr;
+    AtomI ai = {d.v[3 * i], d.v[3 * i + 1], d.v[3 * i + 2], pi[PC], pi[PM], pi[PRHO], pi[PVOL],
+                HEAT ? pi[PK] : 0.0, HEAT ? pi[PT] : 0.0, {}, {}, ASTRESS ? ari[ADP] : 0.0};
+    for (int k = 0; k < 6; k++) {
+      ai.a[k] = pi[PA0 + k];
+      ai.r[k] = ASTRESS ? ari[AR0 + k] : 0.0;
     }
 
-    // sweep 3
-    double v0 = 0.0, v1 = 0.0, v2 = 0.0, v3 = 0.0, v4 = 0.0, v5 = 0.0;
-    for (int k = 0; k < n; k++) {
-      const int j = js[k];
-      if (NEWTON || j < nlocal) {
-        if (MECH) {
-          f[3 * j] -= cfx[k];
-          f[3 * j + 1] -= cfy[k];
-          f[3 * j + 2] -= cfz[k];
-          drho[j] += cdrho[k];
-        }
-        dedt[j] += cde[k];
-        if (STRESS) {
-          const double wx = cvx[k], wy = cvy[k], wz = cvz[k];
-          const double gx = cgx[k], gy = cgy[k], gz = cgz[k];
-          double *lj = lgrad + 9 * j;
-          lj[0] -= wx * gx;
-          lj[1] -= wx * gy;
-          lj[2] -= wx * gz;
-          lj[3] -= wy * gx;
-          lj[4] -= wy * gy;
-          lj[5] -= wy * gz;
-          lj[6] -= wz * gx;
-          lj[7] -= wz * gy;
-          lj[8] -= wz * gz;
-        }
-      }
-      if (EVFLAG && MECH) {
-        const double dx = cdx[k], dy = cdy[k], dz = cdz[k];
-        const double fx = cfx[k], fy = cfy[k], fz = cfz[k];
+    const int n = compact_neighbours(firstneigh[i], numneigh[i], NEIGHMASK, d.x, d.pr + PH, NPREP,
+                                     d.x[3 * i], d.x[3 * i + 1], d.x[3 * i + 2], pi[PH], kcutsq,
+                                     cols);
+    SumsI si;
+    pair_terms<STRESS, HEAT, ASTRESS, MECH>(d, ai, n, sc, si);
+    scatter<STRESS, NEWTON, MECH>(n, nlocal, sc, f, acc.sum);
+
+    // sweep 3, the part for atom i: its sums, and the virial of its pairs
+    for (int k = 0; k < 3; k++) f[3 * i + k] += si.f[k];
+    acc.sum[SUM_DRHO][i] += si.drho;
+    acc.sum[SUM_DEDT][i] += si.de;
+    if (STRESS)
+      for (int k = 0; k < 9; k++) acc.sum[SUM_L][9 * i + k] += si.l[k];
+    if (EVFLAG && MECH) {
+      double vir[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+      for (int k = 0; k < n; k++) {
+        const double dx = sc.col[CDX][k], dy = sc.col[CDY][k], dz = sc.col[CDZ][k];
+        const double fx = sc.col[CFX][k], fy = sc.col[CFY][k], fz = sc.col[CFZ][k];
         const double vp[6] = {dx * fx, dy * fy, dz * fz, dx * fy, dx * fz, dy * fz};
-        const double w = tally_virial(i, j, nlocal, NEWTON, vp, acc);
-        v0 += w * vp[0];
-        v1 += w * vp[1];
-        v2 += w * vp[2];
-        v3 += w * vp[3];
-        v4 += w * vp[4];
-        v5 += w * vp[5];
+        const double w = tally_virial(i, sc.js[k], nlocal, NEWTON, vp, acc);
+        for (int c = 0; c < 6; c++) vir[c] += w * vp[c];
       }
-    }
-
-    f[3 * i] += fxi;
-    f[3 * i + 1] += fyi;
-    f[3 * i + 2] += fzi;
-    drho[i] += drhoi;
-    dedt[i] += dei;
-    if (STRESS) {
-      const double li[9] = {l0, l1, l2, l3, l4, l5, l6, l7, l8};
-      for (int k = 0; k < 9; k++) lgrad[9 * i + k] += li[k];
-    }
-    if (EVFLAG) {
-      const double vir[6] = {v0, v1, v2, v3, v4, v5};
-      for (int k = 0; k < 6; k++) acc.virial[k] += vir[k];
+      for (int c = 0; c < 6; c++) acc.virial[c] += vir[c];
     }
   }
 }
@@ -740,29 +781,16 @@ double PairTriboSPH::tally_virial(int i, int j, int nlocal, int newton, const do
 
 int PairTriboSPH::pack_reverse_comm(int n, int first, double *buf)
 {
-  int m = 0;
-  const int last = first + n;
-  for (int i = first; i < last; i++) {
-    buf[m++] = drho[i];
-    buf[m++] = dedt[i];
-    if (stress_flag)
-      for (int k = 0; k < 9; k++) buf[m++] = lgrad[i][k];
-  }
-  return m;
+  double *sum[NSUMS];
+  sum_arrays(sum);
+  return TriboSPH::pack_sums(sum, SUM_WIDTH, NSUMS, n, first, buf);
 }
-
-/* ---------------------------------------------------------------------- */
 
 void PairTriboSPH::unpack_reverse_comm(int n, int *list, double *buf)
 {
-  int m = 0;
-  for (int k = 0; k < n; k++) {
-    const int j = list[k];
-    drho[j] += buf[m++];
-    dedt[j] += buf[m++];
-    if (stress_flag)
-      for (int c = 0; c < 9; c++) lgrad[j][c] += buf[m++];
-  }
+  double *sum[NSUMS];
+  sum_arrays(sum);
+  TriboSPH::unpack_sums(sum, SUM_WIDTH, NSUMS, n, list, buf);
 }
 
 /* ---------------------------------------------------------------------- */

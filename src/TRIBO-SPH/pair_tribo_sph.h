@@ -15,8 +15,6 @@ PairStyle(tribo/sph,PairTriboSPH);
 #include "fix_tribo_sph.h"
 #include "pair.h"
 
-#include <utility>
-
 namespace LAMMPS_NS {
 
 // hands its material to fix tribo/sph in init_style and reads the state, h and kappa there
@@ -42,6 +40,15 @@ class PairTriboSPH : public Pair, public TriboSPH::HubClient {
   double memory_usage() override;
 
   void release_hub() override { fix_sph = nullptr; }
+
+  // The per-atom sums of one pass, declared once: each is reverse-communicated (newton on)
+  // and, in the OPENMP variant, summed over the threads, by loops over this list.  A term
+  // that adds a sum adds its entry here, its width, and its array in sum_arrays().
+  enum { SUM_DRHO, SUM_DEDT, SUM_L, NSUMS };
+  static constexpr int SUM_WIDTH[NSUMS] = {1, 1, 9};    // d rho/dt, du/dt, velocity gradient
+  bool sum_on(int s) const { return s != SUM_L || stress_flag; }
+  int sum_values() const;                 // values per atom of the sums that are on
+  void sum_arrays(double **sum) const;    // this pass's arrays: fix tribo/sph's rates, own L
 
   enum { HFIXED, HADAPTIVE };
 
@@ -79,7 +86,9 @@ class PairTriboSPH : public Pair, public TriboSPH::HubClient {
 
   // where one pass accumulates: the style's own arrays, or a thread's (OPENMP variant)
   struct Accum {
-    double **f, *drho, *dedt, **lgrad, *virial, **vatom;
+    double **f;
+    double *sum[NSUMS];    // SUM_WIDTH[s] values per atom
+    double *virial, **vatom;
   };
 
   void allocate();
@@ -93,11 +102,6 @@ class PairTriboSPH : public Pair, public TriboSPH::HubClient {
   void eval_range(int, int, const Accum &);
   template <int EVFLAG, int STRESS, int HEAT, int NEWTON, int ASTRESS, int MECH>
   void eval(int, int, const Accum &);
-  // one instantiation per combination of switches, chosen by a table (bit 4: evflag,
-  // 3: stress, 2: heat, 1: newton, 0: artificial stress)
-  template <int KEY> static void eval_key(PairTriboSPH *, int, int, const Accum &);
-  template <int... KEYS>
-  void eval_dispatch(std::integer_sequence<int, KEYS...>, int, int, int, const Accum &);
   double tally_virial(int, int, int, int, const double *, const Accum &);
 };
 

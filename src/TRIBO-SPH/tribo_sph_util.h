@@ -42,6 +42,28 @@ namespace TriboSPH {
   // the setup force of such a fix, under verlet (ilevel -1) or at r-RESPA level ilevel
   void setup_post_force(LAMMPS *lmp, Fix *fix, int vflag, int ilevel);
 
+  // Reverse communication of the per-atom sums of a pair pass, by the pair's one list of
+  // them: nsum arrays of width[s] values per atom (a null array is off and not sent).
+  inline int pack_sums(double *const *sum, const int *width, int nsum, int n, int first,
+                       double *buf)
+  {
+    int m = 0;
+    for (int i = first; i < first + n; i++)
+      for (int s = 0; s < nsum; s++)
+        if (sum[s])
+          for (int k = 0; k < width[s]; k++) buf[m++] = sum[s][(bigint) width[s] * i + k];
+    return m;
+  }
+  inline void unpack_sums(double *const *sum, const int *width, int nsum, int n,
+                          const int *list, const double *buf)
+  {
+    int m = 0;
+    for (int k = 0; k < n; k++)
+      for (int s = 0; s < nsum; s++)
+        if (sum[s])
+          for (int c = 0; c < width[s]; c++) sum[s][(bigint) width[s] * list[k] + c] += buf[m++];
+  }
+
   // index of a double-valued custom per-atom vector (ncols 0) or array (ncols > 0)
   int custom_index(LAMMPS *lmp, const char *name, int ncols);
 

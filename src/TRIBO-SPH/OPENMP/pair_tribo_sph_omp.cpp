@@ -23,8 +23,7 @@ using namespace LAMMPS_NS;
 /* ---------------------------------------------------------------------- */
 
 PairTriboSPHOMP::PairTriboSPHOMP(LAMMPS *lmp) :
-    PairTriboSPH(lmp), ThrOMP(lmp, THR_PAIR), nmax_thr(0), nthr(0), tdrho(nullptr),
-    tdedt(nullptr), tlgrad(nullptr), tvirial(nullptr)
+    PairTriboSPH(lmp), ThrOMP(lmp, THR_PAIR), nmax_thr(0), nthr(0), tsum{}, tvirial(nullptr)
 {
   suffix_flag |= Suffix::OMP;
   respa_enable = 0;
@@ -34,9 +33,7 @@ PairTriboSPHOMP::PairTriboSPHOMP(LAMMPS *lmp) :
 
 PairTriboSPHOMP::~PairTriboSPHOMP()
 {
-  memory->destroy(tdrho);
-  memory->destroy(tdedt);
-  memory->destroy(tlgrad);
+  for (auto &t : tsum) memory->destroy(t);
   memory->destroy(tvirial);
 }
 
@@ -47,14 +44,12 @@ void PairTriboSPHOMP::grow_thread_scratch()
   if (atom->nmax <= nmax_thr && comm->nthreads == nthr) return;
   nmax_thr = atom->nmax;
   nthr = comm->nthreads;
-  memory->destroy(tdrho);
-  memory->destroy(tdedt);
-  memory->destroy(tlgrad);
+  for (auto &t : tsum) memory->destroy(t);
   memory->destroy(tvirial);
   memory->create(tvirial, nthr, 6, "tribo/sph/omp:tvirial");
-  memory->create(tdrho, (bigint) nthr * nmax_thr, "tribo/sph/omp:tdrho");
-  memory->create(tdedt, (bigint) nthr * nmax_thr, "tribo/sph/omp:tdedt");
-  if (stress_flag) memory->create(tlgrad, (bigint) nthr * nmax_thr, 9, "tribo/sph/omp:tlgrad");
+  // every sum, also one that is off: the pass's switches may change between runs
+  for (int c = 0; c < NSUMS; c++)
+    memory->create(tsum[c], (bigint) nthr * nmax_thr * SUM_WIDTH[c], "tribo/sph/omp:tsum");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -68,10 +63,9 @@ void PairTriboSPHOMP::compute(int eflag, int vflag)
   const int nall = atom->nlocal + atom->nghost;
   const int nzero = force->newton_pair ? nall : atom->nlocal;
   const int inum = list->inum;
-  const bool stress = stress_flag != 0;
 
 #if defined(_OPENMP)
-#pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag, nall, nzero, inum, stress)
+#pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag, nall, nzero, inum)
 #endif
   {
     int ifrom, ito, tid;
@@ -80,20 +74,16 @@ void PairTriboSPHOMP::compute(int eflag, int vflag)
     thr->timer(Timer::START);
     ev_setup_thr(eflag, vflag, nall, eatom, vatom, nullptr, thr);
 
-    double *d = tdrho + (bigint) tid * nmax_thr;
-    double *e = tdedt + (bigint) tid * nmax_thr;
-    double **l = stress ? tlgrad + (bigint) tid * nmax_thr : nullptr;
-    for (int i = 0; i < nzero; i++) d[i] = e[i] = 0.0;
-    if (stress)
-      for (int i = 0; i < nzero; i++)
-        for (int k = 0; k < 9; k++) l[i][k] = 0.0;
-
-    // the global virial into this thread's slot, the per-atom virial into its slice of vatom
-    // (laid out per thread by Pair::ev_setup, zeroed by ev_setup_thr, summed by reduce_thr)
-    double *vir = tvirial[tid];
-    for (int k = 0; k < 6; k++) vir[k] = 0.0;
-    double **va = vflag_atom ? vatom + (bigint) tid * nall : nullptr;
-    const Accum acc = {thr->get_f(), d, e, l, vir, va};
+    // this thread's sums, zeroed; the global virial into its slot, the per-atom virial into
+    // its slice of vatom (laid out per thread by Pair::ev_setup, zeroed by ev_setup_thr,
+    // summed by reduce_thr)
+    Accum acc = {thr->get_f(), {}, tvirial[tid], vflag_atom ? vatom + (bigint) tid * nall : nullptr};
+    for (int c = 0; c < NSUMS; c++) {
+      acc.sum[c] = tsum[c] + (bigint) tid * nmax_thr * SUM_WIDTH[c];
+      if (sum_on(c))
+        for (bigint k = 0; k < (bigint) nzero * SUM_WIDTH[c]; k++) acc.sum[c][k] = 0.0;
+    }
+    for (int k = 0; k < 6; k++) acc.virial[k] = 0.0;
     eval_range(ifrom, ito, acc);
     thr->timer(Timer::PAIR);
     reduce_thr(this, eflag, vflag, thr);
@@ -103,23 +93,24 @@ void PairTriboSPHOMP::compute(int eflag, int vflag)
     for (int t = 0; t < nthr; t++)
       for (int k = 0; k < 6; k++) virial[k] += tvirial[t][k];
 
-  // the threads' rates, summed in thread order so that the result does not depend on timing
+  // the threads' sums, in thread order so that the result does not depend on timing
+  double *sum[NSUMS];
+  sum_arrays(sum);
+  for (int c = 0; c < NSUMS; c++) {
+    if (!sum_on(c)) continue;
+    const int w = SUM_WIDTH[c];
+    const double *t = tsum[c];
+    double *out = sum[c];
+    const bigint stride = (bigint) nmax_thr * w;
 #if defined(_OPENMP)
-#pragma omp parallel for LMP_DEFAULT_NONE LMP_SHARED(nzero, stress) schedule(static)
+#pragma omp parallel for LMP_DEFAULT_NONE LMP_SHARED(nzero, w, t, out, stride) schedule(static)
 #endif
-  for (int i = 0; i < nzero; i++) {
-    double sd = 0.0, se = 0.0, sl[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-    for (int t = 0; t < nthr; t++) {
-      const bigint k = (bigint) t * nmax_thr + i;
-      sd += tdrho[k];
-      se += tdedt[k];
-      if (stress)
-        for (int c = 0; c < 9; c++) sl[c] += tlgrad[k][c];
-    }
-    drho[i] = sd;
-    dedt[i] = se;
-    if (stress)
-      for (int c = 0; c < 9; c++) lgrad[i][c] = sl[c];
+    for (int i = 0; i < nzero; i++)
+      for (int k = 0; k < w; k++) {
+        double s = 0.0;
+        for (int th = 0; th < nthr; th++) s += t[th * stride + (bigint) w * i + k];
+        out[(bigint) w * i + k] = s;
+      }
   }
 
   finish_rates();
@@ -130,6 +121,6 @@ void PairTriboSPHOMP::compute(int eflag, int vflag)
 double PairTriboSPHOMP::memory_usage()
 {
   double bytes = PairTriboSPH::memory_usage();
-  bytes += (double) nthr * nmax_thr * (2 + (stress_flag ? 9 : 0)) * sizeof(double);
+  for (int w : SUM_WIDTH) bytes += (double) nthr * nmax_thr * w * sizeof(double);
   return bytes;
 }

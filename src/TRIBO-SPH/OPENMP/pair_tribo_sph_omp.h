@@ -26,7 +26,7 @@ class PairTriboSPHOMP : public PairTriboSPH, public ThrOMP {
 
  protected:
   int nmax_thr, nthr;
-  double *tdrho, *tdedt, **tlgrad;    // per-thread rate accumulators, nthr x nmax
+  double *tsum[NSUMS];    // per-thread copies of the pass's sums, nthr x nmax x SUM_WIDTH
   double **tvirial;                   // per-thread global virial
   void grow_thread_scratch();
 };
