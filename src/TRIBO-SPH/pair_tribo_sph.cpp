@@ -671,19 +671,24 @@ inline void scatter(int n, int nlocal, const Scratch &sc, double *f, double *con
 {
   double *const drho = sum[PairTriboSPH::SUM_DRHO], *const dedt = sum[PairTriboSPH::SUM_DEDT],
                 *const lgrad = sum[PairTriboSPH::SUM_L];
+  const int *const js = sc.js;
+  const double *const cfx = sc.col[CFX], *const cfy = sc.col[CFY], *const cfz = sc.col[CFZ],
+               *const cdrho = sc.col[CDRHO], *const cde = sc.col[CDE], *const cvx = sc.col[CVX],
+               *const cvy = sc.col[CVY], *const cvz = sc.col[CVZ], *const cgx = sc.col[CGX],
+               *const cgy = sc.col[CGY], *const cgz = sc.col[CGZ];
   for (int k = 0; k < n; k++) {
-    const int j = sc.js[k];
+    const int j = js[k];
     if (!(NEWTON || j < nlocal)) continue;
     if (MECH) {
-      f[3 * j] -= sc.col[CFX][k];
-      f[3 * j + 1] -= sc.col[CFY][k];
-      f[3 * j + 2] -= sc.col[CFZ][k];
-      drho[j] += sc.col[CDRHO][k];
+      f[3 * j] -= cfx[k];
+      f[3 * j + 1] -= cfy[k];
+      f[3 * j + 2] -= cfz[k];
+      drho[j] += cdrho[k];
     }
-    dedt[j] += sc.col[CDE][k];
+    dedt[j] += cde[k];
     if (STRESS) {
-      const double wx = sc.col[CVX][k], wy = sc.col[CVY][k], wz = sc.col[CVZ][k];
-      const double gx = sc.col[CGX][k], gy = sc.col[CGY][k], gz = sc.col[CGZ][k];
+      const double wx = cvx[k], wy = cvy[k], wz = cvz[k];
+      const double gx = cgx[k], gy = cgy[k], gz = cgz[k];
       double *lj = lgrad + 9 * j;
       lj[0] -= wx * gx;
       lj[1] -= wx * gy;
