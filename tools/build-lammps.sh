@@ -52,8 +52,9 @@ for tool in cmake ninja mpicxx gcc xz; do
 done
 
 # The Debian archive to fetch the source package from: TRIBO_SPH_DEBIAN_MIRROR, or the first
-# Debian archive in the system's apt sources (tools/debian-mirror.sh)
-mirror=$("$(dirname "${BASH_SOURCE[0]}")/debian-mirror.sh") || exit 1
+# Debian archive in the system's apt sources (tools/debian-mirror.sh), ranked: the first one
+# whose signed Sources index lists the package
+mirrors=$("$(dirname "${BASH_SOURCE[0]}")/debian-mirror.sh" --all) || exit 1
 mkdir -p "$cache"
 work=$(mktemp -d "$cache/.build-$upver.XXXXXX")
 trap 'rm -rf "$work"' EXIT
@@ -64,16 +65,22 @@ apt_opts=(-o "Dir::Etc::SourceList=$work/sources.list" -o Dir::Etc::SourceParts=
           -o "Dir::State::Lists=$work/lists" -o "Dir::Cache=$work/cache" -o Acquire::Languages=none
           -o APT::Sandbox::User=root)
 mkdir -p "$work/lists/partial" "$work/cache/archives/partial" "$work/src"
-echo "deb-src $mirror $suite main" > "$work/sources.list"
-echo "build-lammps: fetching the Sources index of Debian $suite from $mirror" >&2
-apt-get "${apt_opts[@]}" update >&2
-# the orig tarball's name (.tar.xz or .tar.gz) and sha256 from the signed Sources index
-read -r want orig < <(apt-cache "${apt_opts[@]}" showsrc lammps |
-       awk -v v="$pkgver" -v f="lammps_$upver.orig.tar." '/^Package:/{ok=0} /^Version:/{ok=($2==v)}
-            /^Checksums-Sha256:/{s=1; next} /^[^ ]/{s=0}
-            ok && s && index($3, f) == 1 {print $1, $3; exit}') || true
-if [ -z "${want:-}" ]; then
-  echo "build-lammps: Debian $suite at $mirror does not list lammps $pkgver (or its orig tarball); cannot verify a download (set TRIBO_SPH_DEBIAN_MIRROR to an archive that carries $suite)" >&2
+want="" mirror=""
+for m in $mirrors; do
+  echo "deb-src $m $suite main" > "$work/sources.list"
+  rm -rf "$work/lists" && mkdir -p "$work/lists/partial"
+  echo "build-lammps: fetching the Sources index of Debian $suite from $m" >&2
+  apt-get "${apt_opts[@]}" update >&2 || { echo "build-lammps: $m gave no Sources index" >&2; continue; }
+  # the orig tarball's name (.tar.xz or .tar.gz) and sha256 from the signed Sources index
+  read -r want orig < <(apt-cache "${apt_opts[@]}" showsrc lammps 2>/dev/null |
+         awk -v v="$pkgver" -v f="lammps_$upver.orig.tar." '/^Package:/{ok=0} /^Version:/{ok=($2==v)}
+              /^Checksums-Sha256:/{s=1; next} /^[^ ]/{s=0}
+              ok && s && index($3, f) == 1 {print $1, $3; exit}') || true
+  if [ -n "${want:-}" ]; then mirror=$m; break; fi
+  echo "build-lammps: $m does not list lammps $pkgver in Debian $suite" >&2
+done
+if [ -z "$mirror" ]; then
+  echo "build-lammps: no archive of the apt sources ($(echo $mirrors)) lists lammps $pkgver (or its orig tarball) in Debian $suite; cannot verify a download (set TRIBO_SPH_DEBIAN_MIRROR to an archive that carries $suite)" >&2
   exit 1
 fi
 # The archive answers 404 for this version's .dsc, so apt exits non-zero even when the

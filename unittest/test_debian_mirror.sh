@@ -89,6 +89,35 @@ case_ "no apt sources at all" error <<'X'
 --- sources.list
 X
 
+case_ "another vendor's 'stable main' ranks after the Debian-signed archive" http://mirror.example/debian <<'X'
+--- sources.list.d/browser.list
+deb [arch=amd64 signed-by=/usr/share/keyrings/vendor.gpg] https://vendor.example/linux/deb stable main
+--- sources.list.d/debian.sources
+Types: deb
+URIs: http://mirror.example/debian
+Suites: bookworm
+Components: main
+Signed-By: /usr/share/keyrings/debian-archive-keyring.gpg
+X
+
+case_ "apt's order within a rank: sources.list.d by file name, .list and .sources alike" http://a.example/debian <<'X'
+--- sources.list.d/b.list
+deb http://b.example/debian trixie main
+--- sources.list.d/a.sources
+Types: deb
+URIs: http://a.example/debian
+Suites: trixie
+Components: main
+X
+
+# --all: every candidate, ranked (the Debian-signed one, then the unsigned, then the vendor's)
+printf 'deb [signed-by=/k/vendor.gpg] https://vendor.example/deb stable main\ndeb http://plain.example/debian sid main\ndeb [signed-by=/usr/share/keyrings/debian-archive-keyring.gpg] http://signed.example/debian sid main\n' > "$tmp/all.list"
+mkdir -p "$tmp/allcase/sources.list.d" && cp "$tmp/all.list" "$tmp/allcase/sources.list"
+got=$(env -u TRIBO_SPH_DEBIAN_MIRROR "$script" --all "$tmp/allcase" | tr '\n' ' ')
+if [ "$got" = "http://signed.example/debian http://plain.example/debian https://vendor.example/deb " ]; then
+  passed=$((passed + 1)); echo "ok: --all ranks the candidates"
+else failed=$((failed + 1)); echo "FAILED: --all ranks the candidates (got '$got')"; fi
+
 # the override wins over the apt sources
 got=$(TRIBO_SPH_DEBIAN_MIRROR=http://override.example/debian/ "$script" "$tmp/case0")
 if [ "$got" = http://override.example/debian ]; then passed=$((passed + 1)); echo "ok: override"

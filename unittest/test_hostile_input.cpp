@@ -432,3 +432,42 @@ TEST_F(HostileInput, UnfixUnderComputePropertyAtom)
   EXPECT_GT(std::fabs(fix("drive")->compute_vector(0)), 0.0);
   std::remove("tribo_unfix.dump");
 }
+
+/* ----------------------------------------------------------------------
+   found in review: a pair_style command to the same style restores the defaults of what it
+   leaves out, and may switch the stress on (its scratch was missing: a null dereference);
+   a hub defined under another ID while the kept property fixes exist gets a clear error;
+   no note about kept property fixes when LAMMPS itself deletes everything (clear, exit)
+------------------------------------------------------------------------- */
+
+TEST_F(HostileInput, PairStyleAgainSwitchesStressOnAndRestoresDefaults)
+{
+  cmds(block(4, "p p p"));
+  cmds({"pair_style tribo/sph stress none", "pair_coeff * * 7.86 1.075e8 5.25e7",
+        "fix sph all tribo/sph", "velocity all create 1.0e12 4711 loop geom", "timestep 1e-5",
+        "run 2 post no", "pair_style tribo/sph", "pair_coeff * * 7.86 1.075e8 5.25e7",
+        "run 2 post no"});
+  // the stress evolves again: some deviatoric stress rate is non-zero
+  double **ds = darr("tribo_ds_prev");
+  EXPECT_GT(max_atoms([&](int i) { return std::fabs(ds[i][3]); }), 0.0);
+  // mechanics no, then the style again without it: SPH forces act again
+  cmds({"fix heat all tribo/heat Fe.thermal", "set group all temperature 300",
+        "pair_style tribo/sph mechanics no", "pair_coeff * * 7.86 1.075e8 5.25e7", "run 1 post no",
+        "pair_style tribo/sph", "pair_coeff * * 7.86 1.075e8 5.25e7", "run 1 post no"});
+  EXPECT_GT(max_atoms([&](int i) { return std::fabs(lmp->atom->f[i][0]); }), 0.0);
+}
+
+TEST_F(HostileInput, KeptPropertyFixesAndAnotherHub)
+{
+  cmds(block());
+  cmds({"pair_style zero 2.0", "pair_coeff * *", "fix sph all tribo/sph state no",
+        "compute rho all property/atom d_tribo_rho", "timestep 1e-3", "run 0 post no",
+        "unfix sph"});
+  EXPECT_LMP_ERROR(cmd("fix hub all tribo/sph state no"),
+                   "Fix tribo/sph: the per-atom property tribo_rho exists already, held by "
+                   "another fix property/atom");
+  // (the refused fix stays defined, as a LAMMPS fix whose post_constructor stopped does)
+  cmds({"unfix hub", "fix sph all tribo/sph state no", "run 0 post no"});    // same ID: adopted
+  const std::string log = logged({"clear"});
+  if (lmp->comm->me == 0) EXPECT_EQ(log.find("stays defined"), std::string::npos) << log;
+}

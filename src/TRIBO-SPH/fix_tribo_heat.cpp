@@ -90,7 +90,7 @@ FixTriboHeat::FixTriboHeat(LAMMPS *lmp, int narg, char **arg) :
 FixTriboHeat::~FixTriboHeat()
 {
   if (fix_sph) fix_sph->detach(this);
-  props.release(lmp, "Fix tribo/heat");
+  props.release(lmp, this);
 }
 
 /* ----------------------------------------------------------------------

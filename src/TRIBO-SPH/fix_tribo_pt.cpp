@@ -113,7 +113,7 @@ FixTriboPT::~FixTriboPT()
   memory->destroy(fspr);
   // anchors that stay defined (see PropertyFixes::release) are marked unset, so that a drive
   // defined again with this ID starts from the atoms' positions then, as a new one does
-  if (props.release(lmp, "Fix tribo/pt")) {
+  if (props.release(lmp, this)) {
     int flag, cols;
     const int index = atom->find_custom(anchorname.c_str(), flag, cols);
     if (index >= 0 && flag == 1 && cols == 4)

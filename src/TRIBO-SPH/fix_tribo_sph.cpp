@@ -91,7 +91,7 @@ FixTriboSPH::~FixTriboSPH()
 {
   // the attached styles outlive this fix only after an unfix: they must not call it again
   for (auto *c : clients) c->release_hub();
-  props.release(lmp, "Fix tribo/sph");
+  props.release(lmp, this);
   delete[] extlist;    // the base class does not free it
   memory->destroy(drho);
   memory->destroy(dedt);

@@ -49,19 +49,28 @@ PairTriboSPH::PairTriboSPH(LAMMPS *lmp) :
   one_coeff = 0;
   no_virial_fdotr_compute = 1;    // forces are tallied pair by pair (hybrid/overlay safe)
 
+  boxmax_seen = 0.0;
+  set_defaults();
+  comm_reverse = sum_values();
+}
+
+/* ----------------------------------------------------------------------
+   the settings' defaults: at construction and at every pair_style command, which LAMMPS
+   sends to the same instance when the style is not changed
+------------------------------------------------------------------------- */
+
+void PairTriboSPH::set_defaults()
+{
   kcut = 3.0;
   hmode = HFIXED;
   eta = 1.2;
   hgrow = 1.1;
-  boxmax_seen = 0.0;
   visc_a = visc_b = 0.1;
   eps = 0.01;
   astress = 0.0;
   stress_flag = 1;
   conduction_flag = 1;
   mech_flag = 1;
-
-  comm_reverse = sum_values();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -109,6 +118,7 @@ void PairTriboSPH::allocate()
 
 void PairTriboSPH::settings(int narg, char **arg)
 {
+  set_defaults();
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "cutoff") == 0) {
@@ -352,8 +362,9 @@ void PairTriboSPH::grow_scratch()
     nmax = atom->nmax;
     free_scratch();
     memory->create(prep, nmax, NPREP, "tribo/sph:prep");
-    if (stress_flag) memory->create(lgrad, nmax, 9, "tribo/sph:lgrad");
   }
+  // a pair_style command between runs may switch stress or astress on
+  if (stress_flag && !lgrad) memory->create(lgrad, nmax, 9, "tribo/sph:lgrad");
   if (astress > 0.0 && !aprep) memory->create(aprep, nmax, NAPREP, "tribo/sph:aprep");
 }
 
@@ -845,7 +856,10 @@ void PairTriboSPH::read_restart(FILE *fp)
 
 void PairTriboSPH::write_restart_settings(FILE *fp)
 {
-  fwrite(&kcut, sizeof(double), 1, fp);
+  // the kernel cutoff negated marks this layout (older files, with kcut > 0 first, end at
+  // mech_flag, without boxmax_seen)
+  const double marked = -kcut;
+  fwrite(&marked, sizeof(double), 1, fp);
   fwrite(&hmode, sizeof(int), 1, fp);
   fwrite(&eta, sizeof(double), 1, fp);
   fwrite(&hgrow, sizeof(double), 1, fp);
@@ -875,7 +889,10 @@ void PairTriboSPH::read_restart_settings(FILE *fp)
     utils::sfread(FLERR, &conduction_flag, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &astress, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, &mech_flag, sizeof(int), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &boxmax_seen, sizeof(double), 1, fp, nullptr, error);
+    if (kcut < 0.0) {
+      kcut = -kcut;
+      utils::sfread(FLERR, &boxmax_seen, sizeof(double), 1, fp, nullptr, error);
+    }
   }
   MPI_Bcast(&boxmax_seen, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&mech_flag, 1, MPI_INT, 0, world);

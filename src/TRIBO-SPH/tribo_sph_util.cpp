@@ -142,6 +142,19 @@ void TriboSPH::PropertyFixes::ensure(LAMMPS *lmp, const std::string &style,
 {
   Fix *existing = lmp->modify->get_fix_by_id(fixid);
   if (!existing) {
+    // a property of this name held by another fix (one kept after an unfix, see release(),
+    // or one declared under another ID) would stop add_fix with LAMMPS's terse message
+    for (const auto &word : Tokenizer(layouts[0]).as_vector()) {
+      const bool custom = utils::strmatch(word, "^d2?_");
+      int flag, cols;
+      const std::string name = custom ? word.substr(word.find('_') + 1) : "";
+      if (custom && lmp->atom->find_custom(name.c_str(), flag, cols) >= 0)
+        lmp->error->all(FLERR, "{}: the per-atom property {} exists already, held by another "
+                               "fix property/atom (one kept after an unfix while a compute "
+                               "property/atom was defined, or one declared under another ID); "
+                               "define this fix with the ID whose property fix that is, or "
+                               "unfix that property fix first", style, name);
+    }
     lmp->modify->add_fix(fixid + " all property/atom " + layouts[0]);
     created.push_back(fixid);
     return;
@@ -157,27 +170,30 @@ void TriboSPH::PropertyFixes::ensure(LAMMPS *lmp, const std::string &style,
                   style, fixid, fixid, layouts[0]);
 }
 
-bool TriboSPH::PropertyFixes::release(LAMMPS *lmp, const std::string &style)
+bool TriboSPH::PropertyFixes::release(LAMMPS *lmp, Fix *owner)
 {
-  // modify->nfix is 0 and update is gone while LAMMPS itself is being deleted: the fixes go
-  // anyway.  After an unfix, LAMMPS's compute property/atom keeps the index of a per-atom
-  // property it reads and would read freed memory once the property is gone (it does not
-  // look it up again in init, unlike dump custom), so with such a compute defined the fixes
-  // stay, with a note in the log.
+  // After an unfix, LAMMPS's compute property/atom keeps the index of a per-atom property it
+  // reads and would read freed memory once the property is gone (it does not look it up
+  // again in init, unlike dump custom), so with such a compute defined the fixes stay, with a
+  // note in the log.  No note while LAMMPS deletes everything: with update gone (its
+  // destructor), or with the owner's style unregistered (plugin_clear, which unloads the
+  // plugins first, erases a style before it deletes the style's fixes).
   Modify *modify = lmp->modify;
+  const bool teardown = !lmp->update;
+  const bool unloading = !teardown && !modify->fix_map->count(owner->style);
   bool reader = false;
-  if (lmp->update)
+  if (!teardown)
     for (auto *c : modify->get_compute_list())
       if (utils::strmatch(c->style, "^property/atom")) reader = true;
   bool kept = false;
   for (const auto &fixid : created) {
-    if (!modify->nfix || !modify->get_fix_by_id(fixid)) continue;
+    if (!modify->get_fix_by_id(fixid)) continue;
     if (reader) {
       kept = true;
-      if (lmp->comm->me == 0)
-        utils::logmesg(lmp, "{}: fix {} (its per-atom properties) stays defined, since a compute "
-                            "property/atom may read them; unfix it once none does\n",
-                       style, fixid);
+      if (!unloading && lmp->comm->me == 0)
+        utils::logmesg(lmp, "Fix {}: fix {} (its per-atom properties) stays defined, since a "
+                            "compute property/atom may read them; unfix it once none does\n",
+                       owner->style, fixid);
     } else {
       modify->delete_fix(fixid);
     }

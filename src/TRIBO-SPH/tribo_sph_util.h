@@ -77,9 +77,10 @@ namespace TriboSPH {
     // stops with the line to declare instead
     void ensure(LAMMPS *lmp, const std::string &style, const std::string &fixid,
                 const std::vector<std::string> &layouts);
-    // delete the fixes this style created; returns true where they stay defined instead
-    // (while a compute property/atom exists, which could read them: see the .cpp)
-    bool release(LAMMPS *lmp, const std::string &style);
+    // delete the fixes the style owner created; returns true where they stay defined
+    // instead (while a compute property/atom exists, which could read them: see the .cpp).
+    // A fix of the owner's ID defined again adopts kept fixes as declared ones: they stay.
+    bool release(LAMMPS *lmp, Fix *owner);
 
    private:
     std::vector<std::string> created;
