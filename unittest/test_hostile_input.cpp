@@ -352,8 +352,10 @@ TEST_F(DashpotLimit, EstimateWarnedAndChecked)
 
 /* ----------------------------------------------------------------------
    6d. fix tribo/heat without pair tribo/sph: the temperature follows the heat that other
-   styles book (here fix tribo/damp's), as its doc page says: the kinetic energy the damping
-   removes reappears as m Cp dT
+   styles book (here fix tribo/damp's), as its doc page says.  The kinetic energy against the
+   closed form exp(-2 gamma t) is the physics; that the energy removed reappears as m H(T) is
+   a bookkeeping identity of heat yes, checked here through the two integrations (v by fix
+   tribo/sph, T by fix tribo/heat) that must carry it
 ------------------------------------------------------------------------- */
 
 TEST_F(HostileInput, HeatWithoutPairTriboSPH)

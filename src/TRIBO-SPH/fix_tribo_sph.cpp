@@ -201,13 +201,13 @@ double FixTriboSPH::smoothing_length_of(int i) const
 void FixTriboSPH::fill_smoothing_length(int n)
 {
   const int *type = atom->type;
-  const bool material = has_materials();
-  // fixed h with per-type masses is the type's h (its limit): no cube root per step
-  if (material && !mat.adaptive && !atom->rmass) {
+  if (!has_materials()) {
+    for (int i = 0; i < n; i++) hlen[i] = 0.0;
+  } else if (!mat.adaptive && !atom->rmass) {
+    // fixed h with per-type masses is the type's h (its limit): no cube root per step
     for (int i = 0; i < n; i++) hlen[i] = mat.defined[type[i]] ? mat.hlimit[type[i]] : 0.0;
   } else {
-    for (int i = 0; i < n; i++)
-      hlen[i] = (material && mat.defined[type[i]]) ? smoothing_length_of(i) : 0.0;
+    for (int i = 0; i < n; i++) hlen[i] = mat.defined[type[i]] ? smoothing_length_of(i) : 0.0;
   }
 }
 
@@ -284,6 +284,12 @@ void FixTriboSPH::setup_pre_force(int /*vflag*/)
 
 void FixTriboSPH::check_partners()
 {
+  // conduction alone needs the temperatures and conductivities of a heat model; without one
+  // pair tribo/sph would compute nothing
+  if (has_materials() && !mat.mechanics && !heat)
+    error->all(FLERR, "Pair style tribo/sph mechanics no conducts heat only, which needs fix "
+                      "tribo/heat (the temperatures and the conductivity); define fix tribo/heat, "
+                      "or leave the style out");
   if (!contact_conduction.empty() && (!has_materials() || !heat))
     error->all(FLERR, "Pair style tribo/interface conduction yes needs pair style tribo/sph, "
                       "fix tribo/sph and fix tribo/heat");

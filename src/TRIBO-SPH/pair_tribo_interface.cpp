@@ -26,6 +26,7 @@
 #include "tribo_sph_util.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -236,10 +237,9 @@ void PairTriboInterface::compute(int eflag, int vflag)
 
   const int nall = atom->nlocal + atom->nghost;
   const int nzero = force->newton_pair ? nall : atom->nlocal;
-  for (int i = 0; i < nzero; i++) {
-    fint[i][0] = fint[i][1] = fint[i][2] = 0.0;
-    qint[i] = ncontact[i] = 0.0;
-  }
+  double *sum[NSUMS];
+  sum_arrays(sum);
+  for (int s = 0; s < NSUMS; s++) std::fill(sum[s], sum[s] + (bigint) SUM_WIDTH[s] * nzero, 0.0);
 
   // one instantiation per combination of tallying, newton, heat rule and conduction
   const int key = (((evflag ? 1 : 0) * 2 + (force->newton_pair ? 1 : 0)) * 3 + heat_rule) * 2 +

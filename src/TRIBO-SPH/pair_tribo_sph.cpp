@@ -15,7 +15,6 @@
 #include "fix_tribo_sph.h"
 #include "force.h"
 #include "memory.h"
-#include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "tribo_sph_dispatch.h"
@@ -259,13 +258,6 @@ void PairTriboSPH::init_style()
   fix_sph = FixTriboSPH::find(lmp);
   if (!fix_sph) error->all(FLERR, "Pair style tribo/sph needs fix tribo/sph");
 
-  // conduction alone needs the temperatures and conductivities of fix tribo/heat; without it
-  // this pair would compute nothing
-  if (!mech_flag && modify->get_fix_by_style("^tribo/heat$").empty())
-    error->all(FLERR, "Pair style tribo/sph mechanics no conducts heat only, which needs fix "
-                      "tribo/heat (the temperatures and the conductivity); define fix tribo/heat, "
-                      "or leave the style out");
-
   if (domain->dimension != 3)
     error->all(FLERR, "Pair style tribo/sph needs a 3d simulation: its kernel and smoothing "
                       "length are the 3d forms");
@@ -315,8 +307,6 @@ double PairTriboSPH::init_one(int i, int j)
   return kcut * 0.5 * (hcut[i] + hcut[j]);
 }
 
-/* ---------------------------------------------------------------------- */
-
 /* ----------------------------------------------------------------------
    the material and the settings the hub and the other styles need, to fix tribo/sph
 ------------------------------------------------------------------------- */
@@ -338,11 +328,6 @@ void PairTriboSPH::hand_materials()
   m.mechanics = mech_flag != 0;
   m.conduction = conduction_flag != 0;
   fix_sph->set_materials(this, m);
-}
-
-double PairTriboSPH::sound_speed_of(int type, double rho) const
-{
-  return sound_speed(rho, bulk[type], stress_flag ? shear[type] : 0.0);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -402,7 +387,7 @@ void PairTriboSPH::prepare_atoms(int nall)
       pi[PA0 + 3] = pi[PA0 + 4] = pi[PA0 + 5] = 0.0;
     }
     pi[PH] = h[i];
-    pi[PC] = sound_speed_of(itype, rhoi);
+    pi[PC] = fix_sph->sound_speed_of(itype, rhoi);
     pi[PM] = mi;
     pi[PRHO] = rhoi;
     pi[PVOL] = mi / rhoi;
@@ -437,7 +422,7 @@ void PairTriboSPH::sum_arrays(double **sum) const
 {
   sum[SUM_DRHO] = drho;
   sum[SUM_DEDT] = dedt;
-  sum[SUM_L] = (stress_flag && lgrad) ? lgrad[0] : nullptr;
+  sum[SUM_L] = lgrad ? lgrad[0] : nullptr;
   for (int s = 0; s < NSUMS; s++)
     if (!sum_on(s)) sum[s] = nullptr;
 }

@@ -94,7 +94,6 @@ class PairTriboSPH : public Pair, public TriboSPH::HubClient {
   void allocate();
   void set_defaults();
   void hand_materials();
-  double sound_speed_of(int type, double rho) const;
   void grow_scratch();
   void free_scratch();
   void prepare_atoms(int);

@@ -81,6 +81,14 @@ int TriboSPH::custom_index(LAMMPS *lmp, const char *name, int ncols)
    local atom i (temperature, d_name, d2_name N; ghost and writedata are options)
 ------------------------------------------------------------------------- */
 
+// the name of the custom property a word of a property list declares (d_NAME, d2_NAME), or ""
+static std::string custom_name(const std::string &word)
+{
+  if (utils::strmatch(word, "^d2_")) return word.substr(3);
+  if (utils::strmatch(word, "^d_")) return word.substr(2);
+  return "";
+}
+
 static std::vector<double *> property_columns(LAMMPS *lmp, const std::string &props, int i)
 {
   std::vector<double *> colptr;
@@ -94,10 +102,11 @@ static std::vector<double *> property_columns(LAMMPS *lmp, const std::string &pr
       colptr.push_back(&atom->temperature[i]);
     } else if (utils::strmatch(word, "^d2_")) {
       const int n = std::stoi(words[++w]);
-      double **a = atom->darray[TriboSPH::custom_index(lmp, word.c_str() + 3, n)];
+      double **a = atom->darray[TriboSPH::custom_index(lmp, custom_name(word).c_str(), n)];
       for (int k = 0; k < n; k++) colptr.push_back(&a[i][k]);
     } else if (utils::strmatch(word, "^d_")) {
-      colptr.push_back(&atom->dvector[TriboSPH::custom_index(lmp, word.c_str() + 2, 0)][i]);
+      const int index = TriboSPH::custom_index(lmp, custom_name(word).c_str(), 0);
+      colptr.push_back(&atom->dvector[index][i]);
     }
   }
   return colptr;
@@ -145,10 +154,9 @@ void TriboSPH::PropertyFixes::ensure(LAMMPS *lmp, const std::string &style,
     // a property of this name held by another fix (one kept after an unfix, see release(),
     // or one declared under another ID) would stop add_fix with LAMMPS's terse message
     for (const auto &word : Tokenizer(layouts[0]).as_vector()) {
-      const bool custom = utils::strmatch(word, "^d2?_");
+      const std::string name = custom_name(word);
       int flag, cols;
-      const std::string name = custom ? word.substr(word.find('_') + 1) : "";
-      if (custom && lmp->atom->find_custom(name.c_str(), flag, cols) >= 0)
+      if (!name.empty() && lmp->atom->find_custom(name.c_str(), flag, cols) >= 0)
         lmp->error->all(FLERR, "{}: the per-atom property {} exists already, held by another "
                                "fix property/atom (one kept after an unfix while a compute "
                                "property/atom was defined, or one declared under another ID); "
