@@ -323,12 +323,28 @@ TEST_F(BadInput, TriboDamp)
   EXPECT_LMP_ERROR(cmd("fix d all tribo/damp one"), "Expected floating point");
   EXPECT_LMP_ERROR(cmd("fix d all tribo/damp 1 vel 1 2"), "fix tribo/damp vel");
   EXPECT_LMP_ERROR(cmd("fix d all tribo/damp 1 extra"), "Unknown fix tribo/damp keyword 'extra'");
+  EXPECT_LMP_ERROR(cmd("fix d all tribo/damp 1 noise"), "fix tribo/damp noise");
+  EXPECT_LMP_ERROR(cmd("fix d all tribo/damp 1 noise 0"), "noise seed must be a positive integer");
+  EXPECT_LMP_ERROR(cmd("fix d all tribo/damp 1 noise 1.5"), "Expected integer");
+  cmds({"pair_style zero 1.0", "pair_coeff * *", "fix d all tribo/damp 1 noise 7"});
+  EXPECT_LMP_ERROR(cmd("run 0"), "noise draws its random force at each atom's temperature");
 }
 
 TEST_F(BadInput, TriboInterface)
 {
   box();
-  EXPECT_LMP_ERROR(cmd("pair_style tribo/interface heat hot"), "heat must be 'work', 'slip' or 'none'");
+  EXPECT_LMP_ERROR(cmd("pair_style tribo/interface heat hot"),
+                   "heat must be 'work', 'slip', 'dissipation' or 'none'");
+  EXPECT_LMP_ERROR(cmd("pair_style tribo/interface form cool"), "form must be 'paper' or 'conservative'");
+  EXPECT_LMP_ERROR(cmd("pair_style tribo/interface form"), "tribo/interface form");
+  EXPECT_LMP_ERROR(cmd("pair_style tribo/interface form conservative heat work"),
+                   "stores the springs' work as potential energy: heat 'work'");
+  EXPECT_LMP_ERROR(cmd("pair_style tribo/interface form conservative heat slip"), "heat 'slip'");
+  EXPECT_LMP_ERROR(cmd("pair_style tribo/interface noise 5"), "random partner of the dashpot");
+  EXPECT_LMP_ERROR(cmd("pair_style tribo/interface dashpot 1 1 noise -5"),
+                   "noise seed must be a positive integer");
+  EXPECT_LMP_ERROR(cmd("pair_style tribo/interface dashpot 1 1 noise 5 heat work"),
+                   "noise needs heat dissipation");
   EXPECT_LMP_ERROR(cmd("pair_style tribo/interface gap 1"), "Unknown pair style tribo/interface keyword 'gap'");
   cmd("pair_style tribo/interface");
   EXPECT_LMP_ERROR(cmd("pair_coeff 1 2 1 1 1"), "takes 'I J kx ky kz r0'");
@@ -348,6 +364,18 @@ TEST_F(BadInput, TriboInterface)
         "pair_coeff * * tribo/sph 7.86 1.075e8 5.25e7", "pair_coeff * * tribo/interface 1 1 1 1"});
   EXPECT_LMP_ERROR(cmd("run 0"), "conduction yes needs pair style tribo/sph, fix tribo/sph and "
                                  "fix tribo/heat");
+  cmds({"fix heat all tribo/heat Fe.thermal", "set group all temperature 300", "run 0 post no"});
+}
+
+TEST_F(BadInput, InterfaceNoiseNeedsHubAndHeat)
+{
+  box();
+  cmds({"pair_style tribo/interface form conservative dashpot 1 1 noise 5",
+        "pair_coeff * * 1 1 1 1"});
+  EXPECT_LMP_ERROR(cmd("run 0"), "noise needs fix tribo/sph and fix tribo/heat");
+  cmd("fix hub all tribo/sph state no");
+  EXPECT_LMP_ERROR(cmd("run 0"), "noise draws its random force at the atoms' temperatures, which "
+                                 "need fix tribo/heat");
   cmds({"fix heat all tribo/heat Fe.thermal", "set group all temperature 300", "run 0 post no"});
 }
 

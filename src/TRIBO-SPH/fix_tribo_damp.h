@@ -35,8 +35,11 @@ class FixTriboDamp : public Fix {
   TriboSPH::RunningTotal removed;    // energy the damping force removed
   int ilevel_respa;    // r-RESPA: the outermost level, where the damping acts once per step
   int heat_flag;       // book the dissipated power as heat (into fix tribo/sph's u and T)
+  int noise_seed;      // > 0: Langevin's random force at each atom's temperature
   TriboSPH::RunningTotal booked;     // heat booked
   class FixTriboSPH *fix_sph;
+
+  template <int NOISE> void apply();
 };
 
 }    // namespace LAMMPS_NS

@@ -35,7 +35,7 @@ using TriboSPH::atom_mass;
 static constexpr char STATE_PROPS[] = "d_tribo_rho d_tribo_e d2_tribo_s 6 ghost no";
 static constexpr char RATE_PROPS[] = "d_tribo_drho_prev d_tribo_de_prev d2_tribo_ds_prev 6 "
                                      "d2_tribo_f_prev 3 ghost no writedata no";
-enum { COMM_STRESS = 1, COMM_HEAT = 2 };
+enum { COMM_STRESS = 1, COMM_HEAT = 2, COMM_TEMP = 4 };
 
 /* ---------------------------------------------------------------------- */
 
@@ -156,6 +156,7 @@ void FixTriboSPH::detach(TriboSPH::HubClient *c)
     heat_owner = nullptr;
   }
   set_contact_conduction(c, false);
+  set_temperature_reader(c, false);
 }
 
 void FixTriboSPH::set_materials(TriboSPH::HubClient *owner, const TriboSPH::Materials &m)
@@ -179,6 +180,16 @@ void FixTriboSPH::set_contact_conduction(TriboSPH::HubClient *owner, bool on)
   if (on) {
     attach(owner);
     cc.push_back(owner);
+  }
+}
+
+void FixTriboSPH::set_temperature_reader(TriboSPH::HubClient *owner, bool on)
+{
+  auto &tr = temperature_readers;
+  tr.erase(std::remove(tr.begin(), tr.end(), owner), tr.end());
+  if (on) {
+    attach(owner);
+    tr.push_back(owner);
   }
 }
 
@@ -262,7 +273,8 @@ void FixTriboSPH::prepare_pass()
   // temperatures and conductivities, where the solid or the contact conducts heat
   const bool cond = heat && (conduction_on() || !contact_conduction.empty());
   if (cond) heat->fill_conductivity(kappa);
-  comm_mode = (stress_on() ? COMM_STRESS : 0) | (cond ? COMM_HEAT : 0);
+  comm_mode = (stress_on() ? COMM_STRESS : 0) | (cond ? COMM_HEAT : 0) |
+      (!cond && !temperature_readers.empty() ? COMM_TEMP : 0);
   comm->forward_comm(this);
 
   const int nall = atom->nlocal + atom->nghost;
@@ -293,6 +305,9 @@ void FixTriboSPH::check_partners()
   if (!contact_conduction.empty() && (!has_materials() || !heat))
     error->all(FLERR, "Pair style tribo/interface conduction yes needs pair style tribo/sph, "
                       "fix tribo/sph and fix tribo/heat");
+  if (!temperature_readers.empty() && !heat)
+    error->all(FLERR, "Pair style tribo/interface noise draws its random force at the atoms' "
+                      "temperatures, which need fix tribo/heat");
 }
 
 void FixTriboSPH::pre_force(int /*vflag*/)
@@ -323,6 +338,7 @@ int FixTriboSPH::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag
       buf[m++] = temp[j];
       buf[m++] = kappa[j];
     }
+    if (comm_mode & COMM_TEMP) buf[m++] = temp[j];
   }
   return m;
 }
@@ -342,6 +358,7 @@ void FixTriboSPH::unpack_forward_comm(int n, int first, double *buf)
       temp[i] = buf[m++];
       kappa[i] = buf[m++];
     }
+    if (comm_mode & COMM_TEMP) temp[i] = buf[m++];
   }
 }
 

@@ -100,6 +100,9 @@ class FixTriboSPH : public Fix {
   // contact conduction across an interface (pair tribo/interface conduction yes): the
   // temperatures and conductivities are communicated, and the partners checked at setup
   void set_contact_conduction(TriboSPH::HubClient *owner, bool);
+  // a style that reads the temperatures of ghost atoms (the interface's noise): they are
+  // communicated at every step
+  void set_temperature_reader(TriboSPH::HubClient *owner, bool);
 
   // per-atom state, owned and ghost (ghosts filled by this fix's forward communication)
   double *density() const { return atom->dvector[irho]; }
@@ -153,6 +156,7 @@ class FixTriboSPH : public Fix {
   const TriboSPH::HeatModel *heat;
   TriboSPH::HubClient *heat_owner;
   std::vector<TriboSPH::HubClient *> contact_conduction;
+  std::vector<TriboSPH::HubClient *> temperature_readers;
 
   int nmax;
   double *drho, *dedt, **dsdt, *qext, *kappa, *hlen;

@@ -2,13 +2,20 @@
    TRIBO-SPH: smoothed particle hydrodynamics for sliding friction and friction heat.
    Distributed under the GNU General Public License version 2, like LAMMPS.
 
-   Anisotropic interface springs between slider and substrate, eq. (6) of Le Van Sang et al.:
-     F_i^a = -k_a (r - r0) r^a / r   for r < r0,  a = x, y, z
-   The force has no potential.  The work it does on the relative motion of a pair,
-   q = -F_i . v_ij, becomes friction heat (or, with 'heat slip', only the positive part of
-   the tangential power), shared half and half by the two atoms.  An optional dashpot,
-   F_i = -c_n (v_ij . n) n - c_t (v_ij - (v_ij . n) n) within r0, damps the relative motion
-   of the pair; its work, always >= 0, is friction heat too.
+   Anisotropic interface springs between slider and substrate, for r < r0:
+   - form paper, eq. (6) of Le Van Sang et al.: F_i^a = -k_a (r - r0) r^a / r.  It has no
+     potential (its curl is not zero unless kx = ky = kz): over a closed path it does work.
+   - form conservative: U = 1/2 (r0 - r)^2 sum_a k_a (r^a)^2 / r^2, F = -grad U, tallied as
+     energy; a state function, so its work is stored and given back, never heat.
+   An optional dashpot, F_i = -c_n (v_ij . n) n - c_t (v_ij - (v_ij . n) n) within r0, damps
+   the relative motion of the pair; its work is >= 0.  With noise, its random partner (the
+   fluctuation-dissipation theorem at the pair's temperature) acts beside it.
+   Friction heat, shared half and half by the two atoms of a pair:
+   - work: all the work of the springs and the dashpot on the relative motion, -F . v_ij (of
+     either sign with the paper's springs; the paper's rule);
+   - slip: the positive part of the springs' tangential power, plus the dashpot's work;
+   - dissipation: the dashpot's work (and the energy its noise puts in, taken out): >= 0 in
+     every pair and step without noise; the second law with the conservative springs.
 ------------------------------------------------------------------------- */
 
 #include "pair_tribo_interface.h"
@@ -20,9 +27,11 @@
 #include "memory.h"
 #include "neigh_list.h"
 #include "neighbor.h"
+#include "tribo_sph_contact.h"
 #include "tribo_sph_dispatch.h"
 #include "tribo_sph_kernel.h"
 #include "tribo_sph_physics.h"
+#include "tribo_sph_random.h"
 #include "tribo_sph_util.h"
 #include "update.h"
 
@@ -36,19 +45,25 @@ using TriboSPH::atom_mass;
 /* ---------------------------------------------------------------------- */
 
 PairTriboInterface::PairTriboInterface(LAMMPS *lmp) :
-    Pair(lmp), heat_rule(HEAT_WORK), conduction_flag(0), dash_n(0.0), dash_t(0.0), kx(nullptr), ky(nullptr), kz(nullptr),
-    r0(nullptr), cut(nullptr), nmax(0), fint(nullptr), qint(nullptr), ncontact(nullptr),
-    cond_on(0), dash_dtmax(1.0e300), fix_sph(nullptr)
+    Pair(lmp), form(FORM_PAPER), heat_rule(HEAT_WORK), conduction_flag(0), dash_n(0.0),
+    dash_t(0.0), noise_seed(0), kx(nullptr), ky(nullptr), kz(nullptr), r0(nullptr), cut(nullptr),
+    nmax(0), fint(nullptr), qint(nullptr), ncontact(nullptr), nnegative(0.0), cond_on(0),
+    dash_dtmax(1.0e300), fix_sph(nullptr)
 {
   restartinfo = 1;
   writedata = 1;
-  // single() is a central force: it exists for isotropic springs only, and reports no energy
+  // the dashpot and its noise are not pairwise functions of the positions: the virial is tallied
+  // pair by pair
   no_virial_fdotr_compute = 1;
   comm_reverse = 0;
   for (int w : SUM_WIDTH) comm_reverse += w;
-  // compute pair tribo/interface: [1] friction power, [2] friction heat so far
-  nextra = 2;
+  // compute pair tribo/interface: [1] friction power, [2] friction heat so far, [3] pair-steps
+  // that booked negative heat so far
+  nextra = 3;
   pvector = new double[nextra];
+  // single(): the three components of the springs' force
+  single_extra = 3;
+  svector = new double[single_extra];
 }
 
 /* ---------------------------------------------------------------------- */
@@ -58,6 +73,7 @@ PairTriboInterface::~PairTriboInterface()
   if (copymode) return;
   if (fix_sph) fix_sph->detach(this);
   delete[] pvector;
+  delete[] svector;
   memory->destroy(fint);
   memory->destroy(qint);
   memory->destroy(ncontact);
@@ -90,24 +106,42 @@ void PairTriboInterface::allocate()
 }
 
 /* ----------------------------------------------------------------------
-   pair_style tribo/interface [heat work|slip|none] [conduction yes|no] [dashpot cn ct]
+   pair_style tribo/interface [form paper|conservative] [heat work|slip|dissipation|none]
+                              [conduction yes|no] [dashpot cn ct] [noise seed]
 ------------------------------------------------------------------------- */
 
 void PairTriboInterface::settings(int narg, char **arg)
 {
+  form = FORM_PAPER;
+  heat_rule = -1;
+  conduction_flag = 0;
+  dash_n = dash_t = 0.0;
+  noise_seed = 0;
   int iarg = 0;
   while (iarg < narg) {
-    if (strcmp(arg[iarg], "heat") == 0) {
+    if (strcmp(arg[iarg], "form") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style tribo/interface form", error);
+      if (strcmp(arg[iarg + 1], "paper") == 0)
+        form = FORM_PAPER;
+      else if (strcmp(arg[iarg + 1], "conservative") == 0)
+        form = FORM_CONSERVATIVE;
+      else
+        error->all(FLERR, "Pair style tribo/interface form must be 'paper' or 'conservative', "
+                          "got '{}'", arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "heat") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style tribo/interface heat", error);
       if (strcmp(arg[iarg + 1], "work") == 0)
         heat_rule = HEAT_WORK;
       else if (strcmp(arg[iarg + 1], "slip") == 0)
         heat_rule = HEAT_SLIP;
+      else if (strcmp(arg[iarg + 1], "dissipation") == 0)
+        heat_rule = HEAT_DISSIPATION;
       else if (strcmp(arg[iarg + 1], "none") == 0)
         heat_rule = HEAT_NONE;
       else
-        error->all(FLERR, "Pair style tribo/interface heat must be 'work', 'slip' or 'none', got '{}'",
-                   arg[iarg + 1]);
+        error->all(FLERR, "Pair style tribo/interface heat must be 'work', 'slip', "
+                          "'dissipation' or 'none', got '{}'", arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(arg[iarg], "conduction") == 0) {
       if (iarg + 2 > narg)
@@ -122,9 +156,29 @@ void PairTriboInterface::settings(int narg, char **arg)
         error->all(FLERR, "Pair style tribo/interface dashpot cn ct must be finite and >= 0 "
                           "(force/velocity), got {} {}", dash_n, dash_t);
       iarg += 3;
+    } else if (strcmp(arg[iarg], "noise") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style tribo/interface noise", error);
+      noise_seed = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (noise_seed <= 0)
+        error->all(FLERR, "Pair style tribo/interface noise seed must be a positive integer, "
+                          "got {}", noise_seed);
+      iarg += 2;
     } else
       error->all(FLERR, "Unknown pair style tribo/interface keyword '{}'", arg[iarg]);
   }
+  // the springs of the paper book their work by default (the paper's rule), the conservative
+  // ones store it: only dissipation is heat
+  if (heat_rule < 0) heat_rule = (form == FORM_PAPER) ? HEAT_WORK : HEAT_DISSIPATION;
+  if (form == FORM_CONSERVATIVE && (heat_rule == HEAT_WORK || heat_rule == HEAT_SLIP))
+    error->all(FLERR, "Pair style tribo/interface form conservative stores the springs' work as "
+                      "potential energy: heat '{}' would book it as heat too; use heat "
+                      "dissipation (or none)", heat_rule == HEAT_WORK ? "work" : "slip");
+  if (noise_seed && dash_n == 0.0 && dash_t == 0.0)
+    error->all(FLERR, "Pair style tribo/interface noise is the random partner of the dashpot: "
+                      "give 'dashpot cn ct' with cn or ct > 0");
+  if (noise_seed && heat_rule != HEAT_DISSIPATION && heat_rule != HEAT_NONE)
+    error->all(FLERR, "Pair style tribo/interface noise needs heat dissipation (or none): the "
+                      "energy the noise puts in is taken out of the dissipation's heat");
 }
 
 /* ----------------------------------------------------------------------
@@ -183,9 +237,16 @@ void PairTriboInterface::init_style()
   if (cond_on && !fix_sph)
     error->all(FLERR, "Pair style tribo/interface conduction yes needs pair style tribo/sph, "
                       "fix tribo/sph and fix tribo/heat");
+  if (noise_seed && !fix_sph)
+    error->all(FLERR, "Pair style tribo/interface noise needs fix tribo/sph and fix tribo/heat "
+                      "(the temperatures of the pairs, and where the heat goes)");
+  if (noise_seed && !atom->tag_enable)
+    error->all(FLERR, "Pair style tribo/interface noise needs atom IDs (its random numbers are "
+                      "keyed by them)");
   if (fix_sph) {
     fix_sph->attach(this);
     fix_sph->set_contact_conduction(this, cond_on != 0);
+    fix_sph->set_temperature_reader(this, noise_seed != 0);
   }
   neighbor->add_request(this);
 }
@@ -241,13 +302,14 @@ void PairTriboInterface::compute(int eflag, int vflag)
   sum_arrays(sum);
   for (int s = 0; s < NSUMS; s++) std::fill(sum[s], sum[s] + (bigint) SUM_WIDTH[s] * nzero, 0.0);
 
-  // one instantiation per combination of tallying, newton, heat rule and conduction
-  const int key = (((evflag ? 1 : 0) * 2 + (force->newton_pair ? 1 : 0)) * 3 + heat_rule) * 2 +
-      (cond_on ? 1 : 0);
-  double power = 0.0;
-  TriboSPH::dispatch<24>(key, [&](auto k) {
+  // one instantiation per combination of tallying, newton, heat rule, conduction and form
+  const int key =
+      ((((evflag ? 1 : 0) * 2 + (force->newton_pair ? 1 : 0)) * NRULES + heat_rule) * 2 +
+       (cond_on ? 1 : 0)) * 2 + form;
+  double mine[2] = {0.0, 0.0};    // friction power and negative-heat pairs owned here
+  TriboSPH::dispatch<16 * NRULES>(key, [&](auto k) {
     constexpr int K = decltype(k)::value;
-    power = eval<K / 12, (K / 6) % 2, (K / 2) % 3, K % 2>();
+    eval<K / (8 * NRULES), (K / (4 * NRULES)) % 2, (K / 4) % NRULES, (K / 2) % 2, K % 2>(mine);
   });
   if (force->newton_pair) comm->reverse_comm(this);
   if (update->setupflag && (dash_n > 0.0 || dash_t > 0.0)) check_dashpot_step();
@@ -256,13 +318,15 @@ void PairTriboInterface::compute(int eflag, int vflag)
     for (int i = 0; i < atom->nlocal; i++) q[i] += qint[i];
   }
 
-  // running total of the friction heat
-  double all;
-  MPI_Allreduce(&power, &all, 1, MPI_DOUBLE, MPI_SUM, world);
-  qtotal.add(all, update->dt, update->setupflag);
+  // running totals of the friction heat and of the pairs that booked negative heat
+  double all[2];
+  MPI_Allreduce(mine, all, 2, MPI_DOUBLE, MPI_SUM, world);
+  qtotal.add(all[0], update->dt, update->setupflag);
+  if (!update->setupflag) nnegative += all[1];
   // compute pair sums pvector over the ranks
-  pvector[0] = power;
+  pvector[0] = mine[0];
   pvector[1] = (comm->me == 0) ? qtotal.total : 0.0;
+  pvector[2] = (comm->me == 0) ? nnegative : 0.0;
 }
 
 /* ----------------------------------------------------------------------
@@ -293,15 +357,18 @@ void PairTriboInterface::check_dashpot_step()
 }
 
 /* ----------------------------------------------------------------------
-   returns the friction power of the pairs owned here
+   adds to sums[0] the friction power of the pairs owned here, to sums[1] the number of those
+   that booked negative heat
 ------------------------------------------------------------------------- */
 
-template <int EVFLAG, int NEWTON, int RULE, int COND> double PairTriboInterface::eval()
+template <int EVFLAG, int NEWTON, int RULE, int COND, int FORM>
+void PairTriboInterface::eval(double *sums)
 {
   double **x = atom->x;
   double **v = atom->v;
   double **f = atom->f;
   const int *type = atom->type;
+  const tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
   const int inum = list->inum;
   const int *ilist = list->ilist;
@@ -314,8 +381,13 @@ template <int EVFLAG, int NEWTON, int RULE, int COND> double PairTriboInterface:
   const double *hlen = COND ? fix_sph->smoothing_length() : nullptr;
   const double kcut = COND ? fix_sph->kernel_cutoff() : 0.0;
   const double eps = COND ? fix_sph->regulariser() : 0.0;
-  const bool dashpot = dash_n > 0.0 || dash_t > 0.0;    // loop-invariant: predicted once
-  double power = 0.0;
+  // loop-invariant, predicted once: the dashpot and its noise
+  const bool dashpot = dash_n > 0.0 || dash_t > 0.0;
+  const bool noise = noise_seed != 0;
+  const double dt = update->dt;
+  const double kB = force->boltz;
+  const auto step = (uint64_t) update->ntimestep;
+  double power = 0.0, negative = 0.0;
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -334,54 +406,68 @@ template <int EVFLAG, int NEWTON, int RULE, int COND> double PairTriboInterface:
       const double rc = r0[itype][jtype];
       if (rsq < rc * rc && rsq > 0.0) {
         const double r = sqrt(rsq);
-        const double s = (rc - r) / r;    // -(r - r0)/r > 0: the springs push apart
-        const double fsx = kx[itype][jtype] * s * dx[0];
-        const double fsy = ky[itype][jtype] * s * dx[1];
-        const double fsz = kz[itype][jtype] * s * dx[2];
-        double fx = fsx, fy = fsy, fz = fsz;
+        const double k[3] = {kx[itype][jtype], ky[itype][jtype], kz[itype][jtype]};
+        double fs[3], energy = 0.0;
+        if (FORM == FORM_CONSERVATIVE)
+          energy = TriboSPH::interface_force_conservative(k, rc, dx, r, fs);
+        else
+          TriboSPH::interface_force_paper(k, rc, dx, r, fs);
+        double fp[3] = {fs[0], fs[1], fs[2]};
         // relative velocity, for the dashpot and the friction heat
         const double dv[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
         double qdash = 0.0;
         if (dashpot) {
-          const double vn = (dv[0] * dx[0] + dv[1] * dx[1] + dv[2] * dx[2]) / rsq;
           double fd[3];
-          for (int k = 0; k < 3; k++) {
-            const double dvn = vn * dx[k];    // normal part of v_ij
-            fd[k] = -dash_n * dvn - dash_t * (dv[k] - dvn);
+          qdash = TriboSPH::dashpot_force(dash_n, dash_t, dx, rsq, dv, fd);
+          if (noise) {
+            // one draw per pair and step, keyed by the pair's IDs: atom i of the lower ID
+            // gets +F, the other -F, whichever rank or atom computes it
+            const bool lower = tag[i] < tag[j];
+            const uint64_t ta = lower ? tag[i] : tag[j], tb = lower ? tag[j] : tag[i];
+            double w[3], fr[3];
+            TriboSPH::random_normal3(
+                TriboSPH::random_key(noise_seed, TriboSPH::STREAM_DASHPOT, ta, tb, step), w);
+            if (!lower)
+              for (double &wa : w) wa = -wa;
+            const double kT = kB * 0.5 * (MAX(temp[i], 0.0) + MAX(temp[j], 0.0));
+            TriboSPH::dashpot_noise(dash_n, dash_t, kT, dt, dx, rsq, w, fr);
+            const double inv_mass = 1.0 / atom_mass(atom, i) + 1.0 / atom_mass(atom, j);
+            qdash -= TriboSPH::noise_power(fr, dv, dt, inv_mass);
+            for (int a = 0; a < 3; a++) fd[a] += fr[a];
           }
-          qdash = -(fd[0] * dv[0] + fd[1] * dv[1] + fd[2] * dv[2]);
-          fx += fd[0];
-          fy += fd[1];
-          fz += fd[2];
+          for (int a = 0; a < 3; a++) fp[a] += fd[a];
         }
-        f[i][0] += fx;
-        f[i][1] += fy;
-        f[i][2] += fz;
-        fint[i][0] += fx;
-        fint[i][1] += fy;
-        fint[i][2] += fz;
+        f[i][0] += fp[0];
+        f[i][1] += fp[1];
+        f[i][2] += fp[2];
+        fint[i][0] += fp[0];
+        fint[i][1] += fp[1];
+        fint[i][2] += fp[2];
         ncontact[i] += 1.0;
         if (jown) {
-          f[j][0] -= fx;
-          f[j][1] -= fy;
-          f[j][2] -= fz;
-          fint[j][0] -= fx;
-          fint[j][1] -= fy;
-          fint[j][2] -= fz;
+          f[j][0] -= fp[0];
+          f[j][1] -= fp[1];
+          f[j][2] -= fp[2];
+          fint[j][0] -= fp[0];
+          fint[j][1] -= fp[1];
+          fint[j][2] -= fp[2];
           ncontact[j] += 1.0;
         }
         if (RULE != HEAT_NONE) {
-          double q;
-          // the springs' work (or its tangential positive part), and the dashpot's
+          double q = qdash;
+          // the springs' work, or its tangential positive part (the paper's springs only)
           if (RULE == HEAT_WORK)
-            q = -(fsx * dv[0] + fsy * dv[1] + fsz * dv[2]) + qdash;
-          else
-            q = MAX(0.0, -(fsx * dv[0] + fsy * dv[1])) + qdash;
+            q -= fs[0] * dv[0] + fs[1] * dv[1] + fs[2] * dv[2];
+          else if (RULE == HEAT_SLIP)
+            q += MAX(0.0, -(fs[0] * dv[0] + fs[1] * dv[1]));
           qint[i] += 0.5 * q;
           if (jown) qint[j] += 0.5 * q;
           power += share * q;
+          if (q < 0.0) negative += share;
         }
-        if (EVFLAG) ev_tally_xyz(i, j, nlocal, NEWTON, 0.0, 0.0, fx, fy, fz, dx[0], dx[1], dx[2]);
+        if (EVFLAG)
+          ev_tally_xyz(i, j, nlocal, NEWTON, energy, 0.0, fp[0], fp[1], fp[2], dx[0], dx[1],
+                       dx[2]);
       }
 
       if (COND) {
@@ -399,7 +485,8 @@ template <int EVFLAG, int NEWTON, int RULE, int COND> double PairTriboInterface:
       }
     }
   }
-  return power;
+  sums[0] += power;
+  sums[1] += negative;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -471,36 +558,50 @@ void PairTriboInterface::read_restart(FILE *fp)
 }
 
 /* ----------------------------------------------------------------------
-   settings and the friction-heat account (so that a continued run keeps counting)
+   settings and the friction-heat account (so that a continued run keeps counting).  The
+   layout starts with a negative marker; files without it (before form and noise) hold the
+   heat rule there, and the paper's springs
 ------------------------------------------------------------------------- */
+
+static constexpr int RESTART_LAYOUT_2 = -2;
 
 void PairTriboInterface::write_restart_settings(FILE *fp)
 {
-  fwrite(&heat_rule, sizeof(int), 1, fp);
-  fwrite(&conduction_flag, sizeof(int), 1, fp);
-  double account[3];
+  const int ints[5] = {RESTART_LAYOUT_2, heat_rule, conduction_flag, form, noise_seed};
+  fwrite(ints, sizeof(int), 5, fp);
+  double account[6];
   qtotal.pack(account);
-  fwrite(account, sizeof(double), 3, fp);
-  fwrite(&dash_n, sizeof(double), 1, fp);
-  fwrite(&dash_t, sizeof(double), 1, fp);
+  account[3] = dash_n;
+  account[4] = dash_t;
+  account[5] = nnegative;
+  fwrite(account, sizeof(double), 6, fp);
 }
 
 void PairTriboInterface::read_restart_settings(FILE *fp)
 {
-  double account[3];
+  int ints[5] = {0, 0, 0, FORM_PAPER, 0};
+  double account[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   if (comm->me == 0) {
-    utils::sfread(FLERR, &heat_rule, sizeof(int), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &conduction_flag, sizeof(int), 1, fp, nullptr, error);
-    utils::sfread(FLERR, account, sizeof(double), 3, fp, nullptr, error);
-    utils::sfread(FLERR, &dash_n, sizeof(double), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &dash_t, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, ints, sizeof(int), 1, fp, nullptr, error);
+    if (ints[0] == RESTART_LAYOUT_2) {
+      utils::sfread(FLERR, ints + 1, sizeof(int), 4, fp, nullptr, error);
+      utils::sfread(FLERR, account, sizeof(double), 6, fp, nullptr, error);
+    } else {
+      ints[1] = ints[0];
+      utils::sfread(FLERR, ints + 2, sizeof(int), 1, fp, nullptr, error);
+      utils::sfread(FLERR, account, sizeof(double), 5, fp, nullptr, error);
+    }
   }
-  MPI_Bcast(&heat_rule, 1, MPI_INT, 0, world);
-  MPI_Bcast(&conduction_flag, 1, MPI_INT, 0, world);
-  MPI_Bcast(account, 3, MPI_DOUBLE, 0, world);
+  MPI_Bcast(ints, 5, MPI_INT, 0, world);
+  MPI_Bcast(account, 6, MPI_DOUBLE, 0, world);
+  heat_rule = ints[1];
+  conduction_flag = ints[2];
+  form = ints[3];
+  noise_seed = ints[4];
   qtotal.unpack(account);
-  MPI_Bcast(&dash_n, 1, MPI_DOUBLE, 0, world);
-  MPI_Bcast(&dash_t, 1, MPI_DOUBLE, 0, world);
+  dash_n = account[3];
+  dash_t = account[4];
+  nnegative = account[5];
 }
 
 /* ---------------------------------------------------------------------- */
@@ -522,23 +623,33 @@ void PairTriboInterface::write_data_all(FILE *fp)
 }
 
 /* ----------------------------------------------------------------------
-   central force of isotropic springs (kx = ky = kz), for compute group/group and friends
+   the springs of the pair i, j (no dashpot: it needs velocities): the energy (0 for the
+   paper's springs, which have none), fforce the central part F.r/r^2 and svector the three
+   components of the force on i.  Where i = j (pair_write, which has no pair of atoms) the
+   pair lies along z: the normal response
 ------------------------------------------------------------------------- */
 
-double PairTriboInterface::single(int /*i*/, int /*j*/, int itype, int jtype, double rsq,
+double PairTriboInterface::single(int i, int j, int itype, int jtype, double rsq,
                                   double /*factor_coul*/, double /*factor_lj*/, double &fforce)
 {
-  const double k = kx[itype][jtype];
-  if (k != ky[itype][jtype] || k != kz[itype][jtype])
-    error->one(FLERR, "Pair tribo/interface single() needs isotropic springs (kx = ky = kz) for "
-                      "types {} {}: an anisotropic force is not central", itype, jtype);
   const double rc = r0[itype][jtype];
   fforce = 0.0;
-  if (rsq < rc * rc && rsq > 0.0) {
-    const double r = sqrt(rsq);
-    fforce = k * (rc - r) / r;
+  svector[0] = svector[1] = svector[2] = 0.0;
+  if (!(rsq < rc * rc && rsq > 0.0)) return 0.0;
+  const double r = sqrt(rsq);
+  double dx[3] = {0.0, 0.0, r};
+  if (i != j) {
+    double **x = atom->x;
+    for (int a = 0; a < 3; a++) dx[a] = x[i][a] - x[j][a];
   }
-  return 0.0;
+  const double k[3] = {kx[itype][jtype], ky[itype][jtype], kz[itype][jtype]};
+  double energy = 0.0;
+  if (form == FORM_CONSERVATIVE)
+    energy = TriboSPH::interface_force_conservative(k, rc, dx, r, svector);
+  else
+    TriboSPH::interface_force_paper(k, rc, dx, r, svector);
+  fforce = (svector[0] * dx[0] + svector[1] * dx[1] + svector[2] * dx[2]) / rsq;
+  return energy;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -50,12 +50,16 @@ class PairTriboInterface : public Pair, public TriboSPH::HubClient {
   static constexpr int SUM_WIDTH[NSUMS] = {3, 1, 1};
   void sum_arrays(double **sum) const;
 
-  enum { HEAT_WORK, HEAT_SLIP, HEAT_NONE };
+  // (the values of the first three are those of old restart files)
+  enum { HEAT_WORK, HEAT_SLIP, HEAT_NONE, HEAT_DISSIPATION, NRULES };
+  enum { FORM_PAPER, FORM_CONSERVATIVE };
 
  protected:
-  int heat_rule;          // friction heat: work (default), slip (Coulomb-like) or none
+  int form;               // the springs: eq. (6) of the paper, or derived from a potential
+  int heat_rule;          // friction heat: work, slip (Coulomb-like), dissipation or none
   int conduction_flag;    // conduction across the contact
   double dash_n, dash_t;  // dashpot: normal and tangential damping (force/velocity)
+  int noise_seed;         // > 0: the dashpot's random partner at the pairs' temperature
   double **kx, **ky, **kz, **r0, **cut;
 
   int nmax;
@@ -63,6 +67,7 @@ class PairTriboInterface : public Pair, public TriboSPH::HubClient {
   double *qint;        // heat power into each atom: friction share + contact conduction
   double *ncontact;    // number of spring contacts of each atom
   TriboSPH::RunningTotal qtotal;    // friction heat so far (all ranks)
+  double nnegative;                 // pair-steps that booked negative heat so far (all ranks)
 
   int cond_on;
   double dash_dtmax;       // the dashpot's stable time step at the last setup (1e300: none)
@@ -70,7 +75,7 @@ class PairTriboInterface : public Pair, public TriboSPH::HubClient {
 
   void allocate();
   void grow_scratch();
-  template <int EVFLAG, int NEWTON, int RULE, int COND> double eval();
+  template <int EVFLAG, int NEWTON, int RULE, int COND, int FORM> void eval(double *);
   void check_dashpot_step();
 };
 
