@@ -106,6 +106,7 @@ function(add_tribo_test name)
 endfunction()
 
 add_tribo_test(test_kernel SOURCES test_kernel.cpp)
+add_tribo_test(test_contact_physics SOURCES test_contact_physics.cpp)
 add_tribo_test(test_plugin SOURCES test_plugin.cpp ${CMAKE_SOURCE_DIR}/src/TRIBO-SPH/tribo_sph_cpu.cpp
                ARGS --gtest_filter=-PluginMismatch.*)
 # in a process of its own: newer LAMMPS versions keep plugins loaded across instances
@@ -119,6 +120,7 @@ add_tribo_test(test_fix_tribo_sph RANKS 1 2 SOURCES test_fix_tribo_sph.cpp)
 add_tribo_test(test_fix_tribo_heat RANKS 1 2 SOURCES test_fix_tribo_heat.cpp)
 add_tribo_test(test_bad_input SOURCES test_bad_input.cpp)
 add_tribo_test(test_hostile_input RANKS 1 2 SOURCES test_hostile_input.cpp)
+add_tribo_test(test_second_law RANKS 1 2 SOURCES test_second_law.cpp)
 
 # one ctest per YAML file; regenerate a file's references with: test_yaml_styles -g file.yaml
 file(GLOB STYLE_YAMLS ${CMAKE_CURRENT_SOURCE_DIR}/force-styles/*.yaml)
@@ -163,6 +165,15 @@ set(PYTHON_TEST_ENV "MPLBACKEND=Agg;PYTHONPATH=${CMAKE_SOURCE_DIR}/python")
 if(EXISTS /usr/bin/python3)
   add_test(NAME test_analysis COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_analysis.py)
   set_tests_properties(test_analysis PROPERTIES ENVIRONMENT "${PYTHON_TEST_ENV}")
+endif()
+
+# the closed forms the checks compare with: Jaeger's moving band source, and the thermally
+# activated Prandtl-Tomlinson friction of Sang, Dube and Grant (with a Langevin reference)
+if(EXISTS /usr/bin/python3)
+  foreach(_t test_jaeger test_thermal_pt)
+    add_test(NAME ${_t} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/${_t}.py)
+    set_tests_properties(${_t} PROPERTIES TIMEOUT 300 ENVIRONMENT "${PYTHON_TEST_ENV}")
+  endforeach()
 endif()
 
 # the paper's scene (the study's archived Case 2) against its rigid-column reduction (1 s)

@@ -6,9 +6,12 @@
      F_i = -m_i gamma (v_i - V_dis)
    with V_dis the velocity the group relaxes to (the slider's V, or 0 for the substrate).
    With heat yes the power it dissipates, m gamma |v - V_dis|^2, becomes heat of the atom.
-   With noise (Langevin's random force at the atom's own temperature T_i, fluctuation-
-   dissipation): F_i += sqrt(2 m_i gamma k_B T_i / dt) w, w three unit normals per atom and
-   step; the energy it puts into the motion is taken out of the heat.
+   With noise, Langevin's equation at the atom's own temperature T_i (fluctuation-
+   dissipation) replaces the force: after each step the velocity relative to V_dis takes the
+   exact Ornstein-Uhlenbeck step u' = c u + sqrt((1 - c^2) k_B T_i / m_i) w, c = exp(-gamma dt),
+   w three unit normals per atom and step.  The heat is the kinetic energy it took out,
+   m/2 (|u|^2 - |u'|^2), exactly (negative where the noise put energy in); it reaches the atom
+   with the next step's heating power.
 ------------------------------------------------------------------------- */
 
 #include "fix_tribo_damp.h"
@@ -18,7 +21,6 @@
 #include "error.h"
 #include "fix_tribo_sph.h"
 #include "force.h"
-#include "tribo_sph_contact.h"
 #include "tribo_sph_random.h"
 #include "tribo_sph_util.h"
 #include "update.h"
@@ -34,9 +36,11 @@ using namespace FixConst;
 
 FixTriboDamp::FixTriboDamp(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), gamma(0.0), vdis{0.0, 0.0, 0.0}, ilevel_respa(-1), heat_flag(0),
-    noise_seed(0), fix_sph(nullptr)
+    noise_seed(0), ipending(-1), fix_sph(nullptr)
 {
   if (narg < 4) utils::missing_cmd_args(FLERR, "fix tribo/damp", error);
+  propid = std::string(id) + "_HEAT";
+  propname = std::string("tribo_damp_heat_") + id;
   gamma = utils::numeric(FLERR, arg[3], false, lmp);
   if (gamma < 0.0) error->all(FLERR, "Fix tribo/damp gamma must be >= 0 (1/time), got {}", gamma);
   int iarg = 4;
@@ -70,9 +74,30 @@ FixTriboDamp::FixTriboDamp(LAMMPS *lmp, int narg, char **arg) :
 
 /* ---------------------------------------------------------------------- */
 
+FixTriboDamp::~FixTriboDamp()
+{
+  props.release(lmp, this);
+}
+
+/* ----------------------------------------------------------------------
+   with noise: the heat of each atom's last Ornstein-Uhlenbeck step, until it is booked; it
+   moves with the atom and goes into restart files
+------------------------------------------------------------------------- */
+
+void FixTriboDamp::post_constructor()
+{
+  if (!noise_seed) return;
+  props.ensure(lmp, "Fix tribo/damp", propid, {"d_" + propname + " ghost no writedata no"});
+  ipending = TriboSPH::custom_index(lmp, propname.c_str(), 0);
+}
+
+/* ---------------------------------------------------------------------- */
+
 int FixTriboDamp::setmask()
 {
-  return POST_FORCE | POST_FORCE_RESPA;
+  int mask = POST_FORCE | POST_FORCE_RESPA;
+  if (noise_seed) mask |= END_OF_STEP;
+  return mask;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -86,6 +111,7 @@ void FixTriboDamp::init()
                       "define fix tribo/heat (or a per-atom temperature) first");
   if (noise_seed && !atom->tag_enable)
     error->all(FLERR, "Fix tribo/damp noise needs atom IDs (its random numbers are keyed by them)");
+  if (noise_seed) ipending = TriboSPH::custom_index(lmp, propname.c_str(), 0);
   fix_sph = nullptr;
   if (!heat_flag) return;
   fix_sph = FixTriboSPH::find(lmp);
@@ -115,45 +141,32 @@ void FixTriboDamp::post_force_respa(int vflag, int ilevel, int /*iloop*/)
 void FixTriboDamp::post_force(int /*vflag*/)
 {
   if (noise_seed)
-    apply<1>();
+    book_pending();
   else
-    apply<0>();
+    apply_force();
 }
 
-template <int NOISE> void FixTriboDamp::apply()
+/* ----------------------------------------------------------------------
+   without noise: the damping force of eq. (4), its dissipated power booked as heat
+------------------------------------------------------------------------- */
+
+void FixTriboDamp::apply_force()
 {
   double **v = atom->v;
   double **f = atom->f;
   const int *mask = atom->mask;
-  const tagint *tag = atom->tag;
-  const double *temp = atom->temperature;
-  const double dt = update->dt;
-  const double kB = force->boltz;
-  const auto step = (uint64_t) update->ntimestep;
   double *qext = heat_flag ? fix_sph->heat_power() : nullptr;
   double mine[2] = {0.0, 0.0};
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const double m = TriboSPH::atom_mass(atom, i);
-    const double mg = gamma * m;
+    const double mg = gamma * TriboSPH::atom_mass(atom, i);
     double q = 0.0;
-    double dv[3];
     for (int k = 0; k < 3; k++) {
-      dv[k] = v[i][k] - vdis[k];
-      const double fk = -mg * dv[k];
+      const double dv = v[i][k] - vdis[k];
+      const double fk = -mg * dv;
       f[i][k] += fk;
       mine[0] -= fk * v[i][k];
-      q -= fk * dv[k];
-    }
-    if (NOISE) {
-      double w[3];
-      TriboSPH::random_normal3(
-          TriboSPH::random_key(noise_seed, TriboSPH::STREAM_DAMP, tag[i], tag[i], step), w);
-      const double amp = sqrt(2.0 * mg * kB * std::max(temp[i], 0.0) / dt);
-      const double fr[3] = {amp * w[0], amp * w[1], amp * w[2]};
-      for (int k = 0; k < 3; k++) f[i][k] += fr[k];
-      mine[0] -= TriboSPH::noise_power(fr, v[i], dt, 1.0 / m);
-      q -= TriboSPH::noise_power(fr, dv, dt, 1.0 / m);
+      q -= fk * dv;
     }
     if (heat_flag) {
       qext[i] += q;
@@ -165,6 +178,65 @@ template <int NOISE> void FixTriboDamp::apply()
   MPI_Allreduce(mine, all, 2, MPI_DOUBLE, MPI_SUM, world);
   removed.add(all[0], update->dt, update->setupflag);
   booked.add(all[1], update->dt, update->setupflag);
+}
+
+/* ----------------------------------------------------------------------
+   with noise: the heat of the last step's Ornstein-Uhlenbeck update, as this step's heating
+   power (the setup of a run books nothing: its rates are those of a step already booked)
+------------------------------------------------------------------------- */
+
+void FixTriboDamp::book_pending()
+{
+  if (update->setupflag || !heat_flag) return;
+  double *pending = atom->dvector[ipending];
+  double *qext = fix_sph->heat_power();
+  const double rdt = 1.0 / update->dt;
+  for (int i = 0; i < atom->nlocal; i++) {
+    qext[i] += pending[i] * rdt;
+    pending[i] = 0.0;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   with noise: u' = c u + sqrt((1 - c^2) kT / m) w for u = v - V_dis, after the step
+------------------------------------------------------------------------- */
+
+void FixTriboDamp::end_of_step()
+{
+  double **v = atom->v;
+  const int *mask = atom->mask;
+  const tagint *tag = atom->tag;
+  const double *temp = atom->temperature;
+  double *pending = atom->dvector[ipending];
+  const double c = exp(-gamma * update->dt);
+  const double kB = force->boltz;
+  const auto step = (uint64_t) update->ntimestep;
+  double mine[2] = {0.0, 0.0};
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double m = TriboSPH::atom_mass(atom, i);
+    double w[3];
+    TriboSPH::random_normal3(
+        TriboSPH::random_key(noise_seed, TriboSPH::STREAM_DAMP, tag[i], tag[i], step), w);
+    const double sigma = sqrt((1.0 - c * c) * kB * std::max(temp[i], 0.0) / m);
+    double du2 = 0.0, dv2 = 0.0;
+    for (int k = 0; k < 3; k++) {
+      const double u = v[i][k] - vdis[k];
+      const double unew = c * u + sigma * w[k];
+      const double vnew = vdis[k] + unew;
+      du2 += u * u - unew * unew;
+      dv2 += v[i][k] * v[i][k] - vnew * vnew;
+      v[i][k] = vnew;
+    }
+    const double heat = 0.5 * m * du2;
+    if (heat_flag) pending[i] += heat;
+    mine[0] += 0.5 * m * dv2;
+    mine[1] += heat;
+  }
+  double all[2];
+  MPI_Allreduce(mine, all, 2, MPI_DOUBLE, MPI_SUM, world);
+  removed.total += all[0];
+  if (heat_flag) booked.total += all[1];
 }
 
 /* ----------------------------------------------------------------------

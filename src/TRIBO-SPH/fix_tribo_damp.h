@@ -15,16 +15,21 @@ FixStyle(tribo/damp,FixTriboDamp);
 #include "fix.h"
 #include "tribo_sph_util.h"
 
+#include <string>
+
 namespace LAMMPS_NS {
 
 class FixTriboDamp : public Fix {
  public:
   FixTriboDamp(class LAMMPS *, int, char **);
+  ~FixTriboDamp() override;
+  void post_constructor() override;
   int setmask() override;
   void init() override;
   void setup(int) override;
   void post_force(int) override;
   void post_force_respa(int, int, int) override;
+  void end_of_step() override;
   double compute_scalar() override;
   double compute_vector(int) override;
   void write_restart(FILE *) override;
@@ -35,11 +40,16 @@ class FixTriboDamp : public Fix {
   TriboSPH::RunningTotal removed;    // energy the damping force removed
   int ilevel_respa;    // r-RESPA: the outermost level, where the damping acts once per step
   int heat_flag;       // book the dissipated power as heat (into fix tribo/sph's u and T)
-  int noise_seed;      // > 0: Langevin's random force at each atom's temperature
+  int noise_seed;      // > 0: Langevin's equation at each atom's temperature
+  // with noise: the heat of each atom's last step, booked with the next (a property fix)
+  std::string propid, propname;
+  TriboSPH::PropertyFixes props;
+  int ipending;
   TriboSPH::RunningTotal booked;     // heat booked
   class FixTriboSPH *fix_sph;
 
-  template <int NOISE> void apply();
+  void apply_force();
+  void book_pending();
 };
 
 }    // namespace LAMMPS_NS

@@ -134,6 +134,9 @@ class FixTriboSPH : public Fix {
   // specific heating power of local atom i: du/dt of the solid plus the interface's heat
   double heating(int i) const { return dedt[i] + qext[i] / TriboSPH::atom_mass(atom, i); }
 
+  // whether this fix moves local or ghost atom i (its group, move yes)
+  bool moves(int i) const { return move && (atom->mask[i] & groupbit); }
+
   bool stress_on() const { return mat_owner && mat.stress; }
   bool mechanics_on() const { return mat_owner && mat.mechanics; }
   bool conduction_on() const { return mat_owner && heat && mat.conduction; }
