@@ -14,6 +14,7 @@
 #include "compute_tribo_friction.h"
 #include "compute_tribo_temp.h"
 #include "fix_tribo_damp.h"
+#include "fix_tribo_source.h"
 #include "fix_tribo_heat.h"
 #include "fix_tribo_pt.h"
 #include "fix_tribo_sph.h"
@@ -134,6 +135,7 @@ extern "C" void lammpsplugin_init(void *lmpptr, void *handle, void *regfunc)
   add("fix", "tribo/pt", "Prandtl-Tomlinson springs to anchors moving at constant velocity",
       (void *) &fix_creator<FixTriboPT>);
   add("fix", "tribo/damp", "dissipation -m gamma (v - V_dis)", (void *) &fix_creator<FixTriboDamp>);
+  add("fix", "tribo/source", "a heat source moving over a surface", (void *) &fix_creator<FixTriboSource>);
   add("compute", "tribo/friction", "friction coefficient from spring and interface forces",
       (void *) &compute_creator<ComputeTriboFriction>);
   add("compute", "tribo/temp", "mean temperature of a list of groups",
