@@ -121,6 +121,7 @@ add_tribo_test(test_fix_tribo_heat RANKS 1 2 SOURCES test_fix_tribo_heat.cpp)
 add_tribo_test(test_bad_input SOURCES test_bad_input.cpp)
 add_tribo_test(test_hostile_input RANKS 1 2 SOURCES test_hostile_input.cpp)
 add_tribo_test(test_second_law RANKS 1 2 SOURCES test_second_law.cpp)
+add_tribo_test(test_fix_tribo_source RANKS 1 2 SOURCES test_fix_tribo_source.cpp)
 
 # one ctest per YAML file; regenerate a file's references with: test_yaml_styles -g file.yaml
 file(GLOB STYLE_YAMLS ${CMAKE_CURRENT_SOURCE_DIR}/force-styles/*.yaml)
@@ -194,6 +195,8 @@ function(add_scene_test name timeout)
   set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} ENVIRONMENT "${PYTHON_TEST_ENV}")
 endfunction()
 
+# the moving band source against Jaeger's solution, two resolutions on 2 ranks (about 5 s)
+add_scene_test(test_jaeger_scene 300)
 # the paper's scene, quick variant, on 2 ranks (about 40 s here)
 add_scene_test(test_scene_quick 900)
 # the main job's mode (rigid bodies) against SPH solids on the quick scene, 2 ranks

@@ -50,9 +50,7 @@ FixTriboSource::FixTriboSource(LAMMPS *lmp, int narg, char **arg) :
   if (narg < 8) utils::missing_cmd_args(FLERR, "fix tribo/source", error);
   flux = utils::numeric(FLERR, arg[3], false, lmp);
   area = utils::numeric(FLERR, arg[4], false, lmp);
-  if (!std::isfinite(flux))
-    error->all(FLERR, "Fix tribo/source flux q must be finite (power/area), got {}", flux);
-  if (!(area > 0.0 && std::isfinite(area)))
+  if (!(area > 0.0))
     error->all(FLERR, "Fix tribo/source area A per atom must be > 0 (area), got {}", area);
   if (strcmp(arg[5], "band") == 0)
     shape = BAND;
@@ -61,7 +59,7 @@ FixTriboSource::FixTriboSource(LAMMPS *lmp, int narg, char **arg) :
   else
     error->all(FLERR, "Fix tribo/source shape must be 'band' or 'disc', got '{}'", arg[5]);
   size = utils::numeric(FLERR, arg[6], false, lmp);
-  if (!(size > 0.0 && std::isfinite(size)))
+  if (!(size > 0.0))
     error->all(FLERR, "Fix tribo/source {} {} must be > 0 (distance), got {}", arg[5],
                shape == BAND ? "half-width" : "radius", size);
   axis = axis_index(arg[7]);
