@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""The moving band source of bench/jaeger/in.jaeger at Pe = 3 (l/a = 4 and 8, about 3 s) on 2
+"""The moving band source of examples/moving-source/in.moving-source at Pe = 3 (l/a = 4 and
+8, about 3 s) on 2
 MPI ranks against Jaeger's full solution (python/tribo_sph/jaeger.py).
 usage: test_jaeger_scene.py <lmp> <plugin dir> <potentials dir>
 
@@ -19,7 +20,7 @@ from scene_run import Checks
 from tribo_sph import jaeger
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-SCRIPT = os.path.join(HERE, "..", "bench", "jaeger", "in.jaeger")
+SCRIPT = os.path.join(HERE, "..", "examples", "moving-source", "in.moving-source")
 
 lmp, plugindir, potentials = sys.argv[1:4]
 check = Checks()

@@ -1,7 +1,7 @@
 #!/bin/bash
-# The moving-source check: bench/jaeger/in.jaeger at Peclet numbers 0.3-30 and resolutions
-# l/a = 4, 8, 16 (the cost grows as (l/a)^4: the finest only where it stays under minutes),
-# two runs at a time, then the table and the figure (doc/results/jaeger.dat, jaeger.png).
+# The moving-source check: examples/moving-source/in.moving-source at Peclet numbers 0.3-30
+# and resolutions l/a = 4, 8, 16 (the cost grows as (l/a)^4: the finest only where it stays
+# under minutes), two runs at a time, then the table and the figure (doc/results/jaeger.dat, jaeger.png).
 #   bench/jaeger/run-jaeger.sh [STUDYDIR]          (default /tmp/tribo-jaeger)
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -17,7 +17,7 @@ one() {
   local pe=$1 res=$2 out=$study/Pe$1_res$2
   [ -f "$out/done" ] && return 0
   mkdir -p "$out"
-  (cd "$out" && OMP_NUM_THREADS=1 "$lmp" -in "$here/in.jaeger" -var Pe "$pe" -var res "$res" \
+  (cd "$out" && OMP_NUM_THREADS=1 "$lmp" -in "$top/examples/moving-source/in.moving-source" -var Pe "$pe" -var res "$res" \
       -var out "$out" -log "$out/log.lammps" -screen none && touch "$out/done") &&
     echo "run-jaeger: Pe $pe res $res done" || echo "run-jaeger: Pe $pe res $res FAILED"
 }

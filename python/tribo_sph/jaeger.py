@@ -291,7 +291,7 @@ def blok_partition_band(l, V, k2, kappa2, R1=None, k1=None, H=None, high_pe=Fals
 
 
 def read_scene(outdir):
-    """The run of bench/jaeger/in.jaeger in outdir: its parameters (from the lines it prints
+    """The run of examples/moving-source/in.moving-source in outdir: its parameters (from the lines it prints
     in log.lammps) and the top layer's temperatures at the end (surface.dat), in the frame of
     the source.  Returns a dict: Pe, l, V, q, kappa, k, a, X (um), dT (K)."""
     import re
@@ -300,7 +300,7 @@ def read_scene(outdir):
                   r"kappa (\S+) um\^2/us, a (\S+) um, k (\S+) nW/\(um K\)", log, re.M)
     c = re.search(r"^jaeger: source centre (\S+) at time", log, re.M)
     if not (m and c):
-        raise ValueError(f"{outdir}/log.lammps: not a finished run of in.jaeger")
+        raise ValueError(f"{outdir}/log.lammps: not a finished run of in.moving-source")
     pe, l, V, q, kappa, a, k = (float(v) for v in m.groups())
     rows, block = [], []
     for line in open(os.path.join(outdir, "surface.dat")):
