@@ -9,7 +9,12 @@ particles' depth a/2 at both resolutions (bench/jaeger's study: -2.6 % and -2.1 
 truncated kernel at the free surface and the cell of the top particles), the error falls
 with resolution, the profile over -3l..2l is within 2.5 % rms of the solution's maximum, the
 maximum lies behind the centre of the band as Jaeger's does, and the energy the source put
-in is in the solid (sum m Cp dT to 0.5 %: no heat is lost at the free surfaces)."""
+in is in the solid (sum m Cp dT to 0.5 %: no heat is lost at the free surfaces).
+And the heat partition of a sliding pad (examples/moving-source/in.blok, Pe 5, l/a 4): the
+substrate's share within 5 % of Blok's postulate with the model's own contact resistance
+(half a spacing of iron between the pad's heated layer and the substrate's surface; the
+conduction at the free surfaces is 2-3 % low at this resolution, as above), below Blok's
+without it, and the energy closed to 1e-3."""
 import os
 import subprocess
 import sys
@@ -60,6 +65,24 @@ with tempfile.TemporaryDirectory() as top:
         stored = mass * 450.2 * srise
         check(f"the source's energy is in the solid (l/a {res})",
               abs(stored / energy_in - 1) < 5e-3, f"{stored:.6g} / {energy_in:.6g}")
+    out = os.path.join(top, "blok")
+    os.makedirs(out)
+    cmd = ["mpirun", "--oversubscribe", "-np", "2", lmp, "-in",
+           os.path.join(HERE, "..", "examples", "moving-source", "in.blok"), "-var", "res", "4",
+           "-log", os.path.join(out, "log.lammps"), "-screen", "none"]
+    if os.geteuid() == 0:
+        cmd.insert(1, "--allow-run-as-root")
+    run = subprocess.run(cmd, env=env, cwd=out, stdin=subprocess.DEVNULL, capture_output=True,
+                         text=True, timeout=300)
+    check("the sliding pad runs", run.returncode == 0, run.stderr[-800:])
+    if run.returncode == 0:
+        b = jaeger.read_blok(out)
+        print(f"measured: {b}")
+        check("substrate's share within 5 % of Blok's with the model's contact resistance",
+              abs(b["f2"] / b["f2_circuit"] - 1) < 0.05, f"{b['f2']:.4f} / {b['f2_circuit']:.4f}")
+        check("below Blok's without contact resistance", b["f2"] < b["f2_blok"],
+              f"{b['f2']:.4f} < {b['f2_blok']:.4f}")
+        check("the heat's energy closes", b["closure"] < 1e-3, f"{b['closure']:.2e}")
 if len(errors) == 2:
     check("the error falls with resolution", abs(errors[8]) < abs(errors[4]), f"{errors}")
 check.finish()

@@ -335,6 +335,41 @@ def compare_scene(run):
                 rms_rel=float(np.sqrt(np.mean((dT[sel] - ref) ** 2)) / depth_max))
 
 
+def read_blok(outdir):
+    """The run of examples/moving-source/in.blok in outdir: the partition of the heat in the
+    quasi-steady state (the last third of the run), from the energy the source put in, the
+    substrate's m Cp dT and the heat leaving through the pad's held top; and the predictions.
+    Returns a dict: Pe, l, H, f2 (measured, into the substrate), f2_blok (Blok's postulate,
+    equal mean surface temperatures, no contact resistance: f2 = R1/(R1 + R2), R1 = H/k,
+    R2 = band_mean_rise per flux), f2_circuit (the same with the model's own contact: the heat
+    enters the pad's bottom layer, half a spacing a/2 of conduction above the substrate's
+    surface, whose top layer lies a/2 below it: R2 -> a/(2k) + R2), the closure of the energy
+    (source = substrate + held top + the pad's change, relative)."""
+    import re
+    log = open(os.path.join(outdir, "log.lammps")).read()
+    m = re.search(r"^blok: Pe (\S+), l (\S+) um, V (\S+) m/s, q (\S+) nW/um\^2, kappa (\S+) "
+                  r"um\^2/us, k (\S+) nW/\(um K\), a (\S+) um, H (\S+) um", log, re.M)
+    if not m:
+        raise ValueError(f"{outdir}/log.lammps: not a run of in.blok")
+    pe, l, V, q, kappa, k, a, H = (float(v) for v in m.groups())
+    rows = []
+    for line in log[m.end():].splitlines():
+        w = line.split()
+        if len(w) == 6 and w[0].isdigit():
+            rows.append([float(v) for v in w])
+    d = np.array(rows)
+    part = d[2 * len(d) // 3:]
+    src = part[-1, 2] - part[0, 2]
+    sub = part[-1, 3] - part[0, 3]
+    pad = part[-1, 4] - part[0, 4]
+    held = -(part[-1, 5] - part[0, 5])
+    R1 = H / k
+    R2 = band_mean_rise(1.0, l, V, k, kappa)
+    return dict(Pe=pe, l=l, H=H, f2=sub / src, f1_held=held / src,
+                f2_blok=R1 / (R1 + R2), f2_circuit=R1 / (R1 + R2 + 0.5 * a / k),
+                closure=abs(sub + held + pad - src) / src)
+
+
 def table(pes):
     """Rows (Pe, X_max/l, max full, max high-Pe, ratio, mean full, mean high-Pe) in q l/k."""
     rows = []
