@@ -8,6 +8,7 @@ brute-force midpoint sum, the shape of dT(X), the 1-D high-Pe constants, Blok's 
 Ends with a line 'N passed, N failed' and exits non-zero on any failure."""
 
 import math
+import os
 import sys
 import unittest
 
@@ -306,14 +307,7 @@ class TestBlok(unittest.TestCase):
         self.assertAlmostEqual((r[2] - r[1]) / math.log(10 / 3.0) / slope, 1.0, delta=3e-4)
 
 
-def main():
-    suite = unittest.defaultTestLoader.loadTestsFromModule(sys.modules[__name__])
-    result = unittest.TextTestRunner(verbosity=2).run(suite)
-    failed = len(result.failures) + len(result.errors)
-    passed = result.testsRun - failed - len(result.skipped)
-    print("%d passed, %d failed" % (passed, failed))
-    return 0 if failed == 0 and result.testsRun > 0 else 1
-
-
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    import unittest_main
+    sys.exit(unittest_main.main(__name__))

@@ -10,6 +10,7 @@ About 30 s on one core.  Ends with a line 'N passed, N failed' and exits non-zer
 failure."""
 
 import math
+import os
 import sys
 import unittest
 
@@ -336,14 +337,7 @@ class TestFit(unittest.TestCase):
             tp.fit_sdg([1e-5, 1e-4, 1e-3], [1.0, 1.1, 1.2])
 
 
-def main():
-    suite = unittest.defaultTestLoader.loadTestsFromModule(sys.modules[__name__])
-    result = unittest.TextTestRunner(verbosity=2).run(suite)
-    failed = len(result.failures) + len(result.errors)
-    passed = result.testsRun - failed - len(result.skipped)
-    print("%d passed, %d failed" % (passed, failed))
-    return 0 if failed == 0 and result.testsRun > 0 else 1
-
-
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    import unittest_main
+    sys.exit(unittest_main.main(__name__))

@@ -173,24 +173,25 @@ void FixTriboSPH::set_heat_model(TriboSPH::HubClient *owner, const TriboSPH::Hea
   heat_owner = owner;
 }
 
-void FixTriboSPH::set_contact_conduction(TriboSPH::HubClient *owner, bool on)
+// a client in or out of one of the lists of needs (attached when in)
+void FixTriboSPH::set_need(std::vector<TriboSPH::HubClient *> &list, TriboSPH::HubClient *owner,
+                           bool on)
 {
-  auto &cc = contact_conduction;
-  cc.erase(std::remove(cc.begin(), cc.end(), owner), cc.end());
+  list.erase(std::remove(list.begin(), list.end(), owner), list.end());
   if (on) {
     attach(owner);
-    cc.push_back(owner);
+    list.push_back(owner);
   }
+}
+
+void FixTriboSPH::set_contact_conduction(TriboSPH::HubClient *owner, bool on)
+{
+  set_need(contact_conduction, owner, on);
 }
 
 void FixTriboSPH::set_temperature_reader(TriboSPH::HubClient *owner, bool on)
 {
-  auto &tr = temperature_readers;
-  tr.erase(std::remove(tr.begin(), tr.end(), owner), tr.end());
-  if (on) {
-    attach(owner);
-    tr.push_back(owner);
-  }
+  set_need(temperature_readers, owner, on);
 }
 
 /* ----------------------------------------------------------------------

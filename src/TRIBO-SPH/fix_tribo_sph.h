@@ -160,6 +160,7 @@ class FixTriboSPH : public Fix {
   TriboSPH::HubClient *heat_owner;
   std::vector<TriboSPH::HubClient *> contact_conduction;
   std::vector<TriboSPH::HubClient *> temperature_readers;
+  void set_need(std::vector<TriboSPH::HubClient *> &, TriboSPH::HubClient *, bool);
 
   int nmax;
   double *drho, *dedt, **dsdt, *qext, *kappa, *hlen;
