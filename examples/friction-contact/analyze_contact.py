@@ -27,8 +27,11 @@ def main(argv):
               f"{r['rise_over_drop']}); heat {r['friction_heat_fJ']:.6g} fJ, frictional work "
               f"{r['frictional_work_fJ']:.6g} fJ (ratio {r['heat_over_work']:.4f}); budget "
               f"error {r['budget_rel_error']:.2e}; hottest {r['hottest']} "
-              f"(+{r['layer_rise_K'][r['hottest']]:.4g} K); slider's share of the heat "
-              f"{r['heat_in_slider']:.3f}")
+              f"(+{r['layer_rise_late_K'][r['hottest']]:.4g} K over the last third); slider's "
+              f"share of the heat {r['heat_in_slider']:.3f}; springs' part of mu "
+              f"{r['mu_springs']:.4f}, dashpot's {r['mu_dashpot']:.4f}; first peak "
+              f"{r['mu_first_peak']:.4f} (quasi-static closed form {r['mu_static_closed']:.4f}); "
+              f"pair-steps with negative heat {r['negative_heat_pair_steps']:g}")
     if out:
         json.dump(results, open(out, "w"), indent=1)
     if figdir:
