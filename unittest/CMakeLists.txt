@@ -197,6 +197,9 @@ endfunction()
 
 # the moving band source against Jaeger's solution, two resolutions on 2 ranks (about 5 s)
 add_scene_test(test_jaeger_scene 300)
+# thermally activated Prandtl-Tomlinson friction (nanometre tips, Langevin noise) against the
+# law of Sang, Dube and Grant, two speeds and an athermal reference, 1 rank (about 60 s)
+add_scene_test(test_thermal_pt_scene 600)
 # the paper's scene, quick variant, on 2 ranks (about 40 s here)
 add_scene_test(test_scene_quick 900)
 # the main job's mode (rigid bodies) against SPH solids on the quick scene, 2 ranks

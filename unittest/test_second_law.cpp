@@ -12,6 +12,7 @@
 
 #include "tribo_test.h"
 
+#include "atom.h"
 #include "fix.h"
 #include "force.h"
 #include "input.h"
@@ -159,6 +160,38 @@ TEST_F(SecondLaw, LangevinNoiseGivesEquipartitionAndItsEnergyLeavesTheHeat)
   // 1e-4 ndof kT)
   EXPECT_NEAR(de, -removed, 1e-4 * ndof * kT)
       << "dE " << de << " removed " << removed << " heat booked " << through;
+}
+
+// units metal, where m v^2 and energy differ (mvv2e) and so do m a and force (ftm2v): the
+// damping rate is gamma in any units (a free atom's velocity decays as exp(-gamma t)), and the
+// bath's kinetic temperature is T
+TEST_F(SecondLaw, DampingAndNoiseInMetalUnits)
+{
+  const double T = 300.0, gamma = 2.0, dt = 0.002;
+  cmds({"units metal", "atom_style atomic", "atom_modify map array", "lattice sc 10.0",
+        "region box block 0 8 0 8 0 4", "create_box 1 box", "create_atoms 1 box", "mass 1 55.845",
+        "pair_style zero 3.0", "pair_coeff * *", "fix T all property/atom temperature",
+        "set group all temperature 300", "velocity all set 1.0 0 0", "fix nve all nve",
+        "fix d all tribo/damp " + std::to_string(gamma), "timestep " + std::to_string(dt),
+        "thermo 0", "compute ke all ke", "run 250 post no"});
+  // t = 0.5 ps, gamma t = 1, from 10 A/ps (velocity set in lattice units): fix nve
+  // integrates the drag with the half-step velocity, a local error (gamma dt)^2 / 2 per step,
+  // so exp(-1) to gamma t * gamma dt (4e-3); without the conversion of m gamma v to force
+  // units the velocity would decay at 9649 times the rate
+  EXPECT_NEAR(lmp->atom->v[0][0] / 10.0, std::exp(-1.0), gamma * 0.5 * gamma * dt);
+  // the blocks end on the average's steps (4000, 8000, ...)
+  cmds({"unfix d", "fix d all tribo/damp " + std::to_string(gamma) + " noise 31", "run 3750 post no",
+        "fix avg all ave/time 10 400 4000 c_ke"});
+  const double kT = lmp->force->boltz * T;
+  const double ndof = 3.0 * lmp->atom->natoms;
+  Blocks kin;
+  for (int b = 0; b < 8; b++) {
+    cmd("run 4000 post no");
+    kin.v.push_back(lmp->modify->get_fix_by_id("avg")->compute_scalar() / (0.5 * ndof * kT));
+  }
+  // free atoms and the exact Ornstein-Uhlenbeck step: no bias but the statistics
+  EXPECT_NEAR(kin.mean(), 1.0, 4 * kin.sem() + 1e-3) << "sem " << kin.sem();
+  EXPECT_LT(kin.sem(), 0.02);
 }
 
 TEST_F(SecondLaw, DashpotNoiseGivesEquipartition)

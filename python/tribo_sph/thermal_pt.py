@@ -604,3 +604,324 @@ def simulate_pt_langevin(V, T, params, kB=1.0, n_walkers=1000, dt=None, mode="wi
         out["mean_force"] = float(np.mean(cyc_mean))
         out["mean_force_err"] = float(np.std(cyc_mean, ddof=1) / math.sqrt(N))
     return out
+
+
+# --------------------------------------------------------------------------- any 1-D potential
+#
+# The functions below generalise the sinusoid's theory to a numerical landscape U(x) (for
+# example the effective potential of an atom along a symmetric sliding path): the same
+# conventions (module doc), with U(x) in place of -U0 cos(k x).  What they need of U:
+#   period a, even (U(-x) = U(x), hence also symmetric about a/2), the minimum of well 0 at
+#   x = 0 and the top at x = a/2, and U'' crossing -K exactly once on (0, a/2) (one fold per
+#   well: W'' > 0 on (-x_c, x_c), < 0 on (x_c, a - x_c)).  U'' and U''' need only be smooth
+#   near the fold x_c and over the stretch the minimum and the saddle cover at the loads that
+#   matter (a potential built from cut-off pair terms has curvature jumps elsewhere).
+# An optional transverse stiffness (callable x -> sqrt(det H_perp(x)) along the path, the
+# Hessian of the potential in the directions across the path, which must decouple from x on
+# it, e.g. by symmetry) adds Langer's multidimensional prefactor to the rate, and the
+# harmonic transverse free energy to the free energies of the wells.
+
+def _num_derivs(U, h):
+    dU = lambda x: (U(x + h) - U(x - h)) / (2 * h)                                # noqa: E731
+    d2U = lambda x: (U(x + h) - 2 * U(x) + U(x - h)) / (h * h)                   # noqa: E731
+    d3U = lambda x: ((U(x + 2 * h) - 2 * U(x + h) + 2 * U(x - h) - U(x - 2 * h))  # noqa: E731
+                     / (2 * h ** 3))
+    return dU, d2U, d3U
+
+
+def pt_parameters_numeric(U, a, K, m=1.0, gamma=1.0, dU=None, d2U=None, d3U=None,
+                          transverse=None, h=None, n_scan=4001):
+    """The SDG quantities of the model W(x; X) = U(x) + K/2 (x - X)^2 for a numerical U
+    (requirements in the comment above), as pt_parameters gives them for the sinusoid.
+
+    U, dU, d2U, d3U: vectorised callables (U and its first three derivatives); derivatives
+    not given are taken by central differences of U with step h (default 1e-3 a).
+    transverse: optional callable, sqrt(det H_perp(x)) along the path (see above).
+
+    Returns a dict with the keys of pt_parameters that the generic functions use (a, K, m,
+    gamma, eta = max(-U'')/K, F_c, F_max = max U', x_c, X_c, b = -U'''(x_c)/2, lam = lambda =
+    4/(3 sqrt(b)), omega_coef, omega_bottom, loading_coef, x1_c, F_1c, drop_c, F_mean0), the
+    callables (U, dU, d2U, transverse) and numeric = True.  The *_numeric functions below take
+    it; sdg_force with kind 'leading', 'sdg' or 'mean' (the cusp model) and sdg_vc take it as
+    it is.  Raises ValueError where U does not meet the requirements."""
+    a, K, m, gamma = float(a), float(K), float(m), float(gamma)
+    if not (a > 0 and K > 0 and m > 0 and gamma >= 0):
+        raise ValueError("pt_parameters_numeric: need a, K, m > 0 and gamma >= 0")
+    hh = 1e-3 * a if h is None else float(h)
+    fd = _num_derivs(U, hh)
+    dU = fd[0] if dU is None else dU
+    d2U = fd[1] if d2U is None else d2U
+    d3U = fd[2] if d3U is None else d3U
+    xs = np.linspace(0.0, a, n_scan)
+    Us = U(xs)
+    if not (np.argmin(Us[: n_scan // 2 + 1]) == 0 and np.argmax(Us) == (n_scan - 1) // 2):
+        raise ValueError("pt_parameters_numeric: U needs its minimum at 0 and top at a/2")
+    if abs(U(np.array([0.3 * a]))[0] - U(np.array([-0.3 * a]))[0]) > 1e-9 * np.ptp(Us):
+        raise ValueError("pt_parameters_numeric: U must be even")
+    half = xs[: (n_scan - 1) // 2 + 1]
+    s = d2U(half) + K
+    cross = np.nonzero(np.diff(np.sign(s)) != 0)[0]
+    if cross.size != 1 or not (s[0] > 0 and s[-1] < 0):
+        raise ValueError("pt_parameters_numeric: U'' + K must change sign exactly once on "
+                         "(0, a/2) (found %d changes): no single fold (eta <= 1?)" % cross.size)
+    from scipy.optimize import brentq
+    i = cross[0]
+    x_c = brentq(lambda x: float(d2U(np.array([x]))[0]) + K, half[i], half[i + 1],
+                 xtol=1e-15 * a, rtol=1e-14)
+    F_c = float(dU(np.array([x_c]))[0])
+    X_c = x_c + F_c / K
+    b = -0.5 * float(d3U(np.array([x_c]))[0])
+    if not b > 0:
+        raise ValueError("pt_parameters_numeric: U'''(x_c) >= 0: not a fold")
+    lam = 4.0 / (3.0 * math.sqrt(b))
+    p = dict(a=a, K=K, m=m, gamma=gamma, eta=float(np.max(-d2U(xs))) / K, F_c=F_c,
+             F_max=float(np.max(dU(half))), x_c=x_c, X_c=X_c, b=b, lam=lam,
+             omega_coef=(4.0 * b) ** 0.25 / math.sqrt(m),
+             omega_bottom=math.sqrt((float(d2U(np.array([0.0]))[0]) + K) / m),
+             loading_coef=1.0 / (3.0 * math.pi * lam * K), U=U, dU=dU, d2U=d2U,
+             transverse=transverse, numeric=True)
+    p["lambda"] = lam
+    x1 = _bisect(lambda x: dU(x) + K * (x - X_c), np.array([a - x_c]), np.array([a + x_c]))[0]
+    p["x1_c"] = x1
+    p["F_1c"] = K * (X_c - x1)
+    p["drop_c"] = _Wn(x_c, X_c, p) - _Wn(x1, X_c, p)
+    p["F_mean0"] = p["drop_c"] / a
+    return p
+
+
+def _Wn(x, X, p):
+    return p["U"](x) + 0.5 * p["K"] * (x - X) ** 2
+
+
+def well_geometry_numeric(delta, params):
+    """well_geometry for a numerical potential (pt_parameters_numeric): X, x_min, x_sad,
+    x_next, dE, omega_min, omega_b, F_spring, drop, and perp_ratio = sqrt(det H_perp) at the
+    minimum over that at the saddle (Langer's transverse factor; 1 without transverse)."""
+    p = params
+    d = np.atleast_1d(np.asarray(delta, dtype=float))
+    if np.any(d <= 0):
+        raise ValueError("well_geometry_numeric: delta must be > 0 (a metastable minimum)")
+    K, a, xc = p["K"], p["a"], p["x_c"]
+    X = p["X_c"] - d / K
+    f = lambda x: p["dU"](x) + K * (x - X)                                 # noqa: E731
+    x_min = _bisect(f, np.full_like(d, -xc), np.full_like(d, xc))
+    x_sad = _bisect(f, np.full_like(d, xc), np.full_like(d, a - xc))
+    x_nxt = _bisect(f, np.full_like(d, a - xc), np.full_like(d, a + xc))
+    dE = _Wn(x_sad, X, p) - _Wn(x_min, X, p)
+    # the difference loses its digits at tiny loads, where the 3/2 law is exact
+    dE = np.where(d < 1e-6 * p["F_c"], p["lam"] * d ** 1.5, dE)
+    w_min = np.sqrt(np.maximum(p["d2U"](x_min) + K, 0.0) / p["m"])
+    w_b = np.sqrt(np.maximum(-(p["d2U"](x_sad) + K), 0.0) / p["m"])
+    tr = p.get("transverse")
+    ratio = np.ones_like(d) if tr is None else tr(x_min) / tr(x_sad)
+    return dict(X=X, x_min=x_min, x_sad=x_sad, x_next=x_nxt, dE=dE, omega_min=w_min,
+                omega_b=w_b, F_spring=K * (X - x_min), perp_ratio=ratio,
+                drop=_Wn(x_min, X, p) - _Wn(x_nxt, X, p))
+
+
+def exact_rate_numeric(delta, T, params, kB=1.0, regime="kramers", omega0=None,
+                       geometry=None, transverse=True):
+    """The escape rate with the barrier and frequencies of the numerical potential, times
+    Langer's transverse factor (transverse=True and a transverse stiffness given)."""
+    g = well_geometry_numeric(delta, params) if geometry is None else geometry
+    Om = _Omega(g["omega_min"], g["omega_b"], params, regime, omega0)
+    if transverse:
+        Om = Om * g["perp_ratio"]
+    return Om / (2 * math.pi) * np.exp(-g["dE"] / (kB * T))
+
+
+def slip_distribution_numeric(V, T, params, kB=1.0, regime="kramers", omega0=None, n=4000,
+                              transverse=True):
+    """slip_distribution (model 'exact') for a numerical potential: dict of delta, G, S, pdf,
+    p_spinodal, mean, std, geometry."""
+    p = params
+    kT = kB * T
+    if not (V > 0 and kT > 0):
+        raise ValueError("slip_distribution_numeric: need V > 0 and T > 0")
+    lam, K = p["lam"], p["K"]
+    dsdg = _sdg_delta(V, kT, p, regime, omega0)
+    u_hi = lam * max(dsdg, (kT / lam) ** (2.0 / 3.0)) ** 1.5 / kT + 40.0
+    d_hi = (u_hi * kT / lam) ** (2.0 / 3.0)
+    dmax = _delta_max(p)
+    for _ in range(60):
+        d_hi = min(d_hi, 0.999 * dmax)
+        r_hi = exact_rate_numeric(np.array([d_hi]), T, p, kB, regime, omega0,
+                                  transverse=transverse)[0]
+        if r_hi * d_hi / (K * V) < 1e-16 or d_hi >= 0.998 * dmax:
+            break
+        d_hi *= 1.3
+    s = np.linspace(0.0, 1.0, n)
+    d = d_hi * s ** 1.5
+    d[0] = 1e-12 * d_hi
+    geo = well_geometry_numeric(d, p)
+    r = np.nan_to_num(exact_rate_numeric(None, T, p, kB, regime, omega0, geometry=geo,
+                                         transverse=transverse), nan=0.0)
+    dd = np.diff(d)
+    seg = 0.5 * (r[1:] + r[:-1]) * dd / (K * V)
+    G = np.concatenate([np.cumsum(seg[::-1])[::-1], [0.0]])
+    S = np.exp(-G)
+    pdf = r / (K * V) * S
+    p0 = float(S[0])
+    one_minus_S = -np.expm1(-G)
+    mean = float(np.sum(0.5 * (one_minus_S[1:] + one_minus_S[:-1]) * dd))
+    c2 = (d - mean) ** 2 * pdf
+    var = float(np.sum(0.5 * (c2[1:] + c2[:-1]) * dd)) + p0 * mean ** 2
+    return dict(delta=d, G=G, S=S, pdf=pdf, p_spinodal=p0, mean=mean,
+                std=math.sqrt(max(var, 0.0)), geometry=geo)
+
+
+def sdg_force_numeric(V, T, params, kB=1.0, kind="exact", regime="kramers", omega0=None,
+                      transverse=True):
+    """sdg_force for a numerical potential: kind 'exact' takes the mean slip load of
+    slip_distribution_numeric (with Langer's transverse factor where given); 'leading',
+    'sdg' and 'mean' are sdg_force's (they use only F_c, lambda, K and the cusp's
+    frequencies)."""
+    if kind != "exact":
+        return sdg_force(V, T, params, kB, kind, regime, omega0)
+    p = params
+    Vs = np.atleast_1d(np.asarray(V, dtype=float))
+    out = np.empty_like(Vs)
+    for i, v in enumerate(Vs):
+        if not v > 0:
+            raise ValueError("sdg_force_numeric: V must be > 0")
+        if kB * float(T) <= 0:
+            out[i] = p["F_c"]
+            continue
+        out[i] = p["F_c"] - slip_distribution_numeric(v, T, p, kB, regime, omega0,
+                                                      transverse=transverse)["mean"]
+    return out if np.ndim(V) else float(out[0])
+
+
+def barrier_fit_numeric(params, frac_lo=1e-4, frac_hi=1e-2, n=12):
+    """lambda from a fit of the barrier: dE = lambda delta^(3/2) through the origin, least
+    squares in the log over delta = frac F_c, frac geometric in [frac_lo, frac_hi].  Returns
+    (lambda_fit, exponent of a free power-law fit over the same range)."""
+    p = params
+    d = p["F_c"] * np.geomspace(frac_lo, frac_hi, n)
+    dE = well_geometry_numeric(d, p)["dE"]
+    lam_fit = math.exp(float(np.mean(np.log(dE) - 1.5 * np.log(d))))
+    expo = float(np.polyfit(np.log(d), np.log(dE), 1)[0])
+    return lam_fit, expo
+
+
+def well_free_energy_numeric(delta, T, params, kB=1.0, n=3001, transverse=True):
+    """well_free_energy for a numerical potential: A_0 and A_1 by quadrature over +-0.5 a
+    around each minimum, with the harmonic transverse free energy kT ln sqrt(det H_perp(x))
+    added to W where a transverse stiffness is given (and transverse=True)."""
+    p = params
+    geo = well_geometry_numeric(delta, p)
+    kT = kB * T
+    tr = p.get("transverse") if transverse else None
+    out = []
+    for lo, hi, xm in ((geo["x_min"] - 0.5 * p["a"], geo["x_sad"], geo["x_min"]),
+                       (geo["x_sad"], geo["x_next"] + 0.5 * p["a"], geo["x_next"])):
+        s = np.linspace(0.0, 1.0, n)[:, None]
+        x = lo[None, :] + s * (hi - lo)[None, :]
+        Wx = _Wn(x, geo["X"][None, :], p)
+        if tr is not None:
+            Wx = Wx + kT * np.log(tr(x))
+        Wm = Wx.min(axis=0)
+        e = np.exp(-(Wx - Wm[None, :]) / kT)
+        Z = (np.sum(e, axis=0) - 0.5 * (e[0] + e[-1])) / (n - 1) * (hi - lo)
+        out.append(Wm - kT * np.log(Z))
+    return out[0], out[1], geo
+
+
+def mean_friction_force_numeric(V, T, params, kB=1.0, regime="kramers", omega0=None,
+                                transverse=True, n=1500):
+    """mean_friction_force for a numerical potential: the time-averaged spring force over
+    steady stick-slip with single slips, <A_0 - A_1>(delta_slip) / a over the exact slip
+    distribution (quasi-static sticking)."""
+    p = params
+    Vs = np.atleast_1d(np.asarray(V, dtype=float))
+    out = np.empty_like(Vs)
+    for i, v in enumerate(Vs):
+        dist = slip_distribution_numeric(v, T, p, kB, regime, omega0, n=n,
+                                         transverse=transverse)
+        d = dist["delta"]
+        A0, A1, _ = well_free_energy_numeric(d, T, p, kB, transverse=transverse)
+        f = dist["pdf"] * (A0 - A1)
+        val = float(np.sum(0.5 * (f[1:] + f[:-1]) * np.diff(d)))
+        val += dist["p_spinodal"] * p["drop_c"]
+        out[i] = val / p["a"]
+    return out if np.ndim(V) else float(out[0])
+
+
+def simulate_pt_langevin_numeric(V, T, params, kB=1.0, n_walkers=1000, dt=None,
+                                 delta_start=None, scheme="vvo", seed=0, max_steps=10 ** 7,
+                                 chunk=256):
+    """Brute-force reference for a numerical 1-D potential, mode 'window' of
+    simulate_pt_langevin (each walker starts equilibrated in well 0 at load delta_start and
+    runs until it first crosses x = a/2; its anchor position then gives the slip load).
+
+    scheme: 'vvo' = velocity Verlet, then the exact Ornstein-Uhlenbeck step of the velocity
+    (what fix nve + fix tribo/damp noise do in LAMMPS, in that order each step); 'baoab' as
+    simulate_pt_langevin.  dt: default 0.3 / omega_bottom.
+    Returns slip_force, slip_force_err, deltas, n_slips, steps, dt, delta_start."""
+    p = params
+    kT = kB * float(T)
+    if not (V > 0 and kT > 0):
+        raise ValueError("simulate_pt_langevin_numeric: need V > 0 and T > 0")
+    if scheme not in ("vvo", "baoab"):
+        raise ValueError("scheme must be 'vvo' or 'baoab'")
+    rng = np.random.default_rng(seed)
+    m, g, K, a = p["m"], p["gamma"], p["K"], p["a"]
+    dU = p["dU"]
+    if dt is None:
+        dt = 0.3 / p["omega_bottom"]
+    N = int(n_walkers)
+    c1 = math.exp(-g * dt)
+    c2 = math.sqrt((1.0 - c1 * c1) * kT / m)
+    if delta_start is None:
+        dT = (kT / p["lam"]) ** (2.0 / 3.0)
+        d_s = max(_sdg_delta(V, kT, p, "kramers", None), dT)
+        u_s = p["lam"] * d_s ** 1.5 / kT
+        delta_start = max(d_s * ((u_s + 12.0) / u_s) ** (2.0 / 3.0), d_s + 3.0 * dT)
+    delta_start = min(float(delta_start), 0.95 * _delta_max(p))
+    X0 = p["X_c"] - delta_start / K
+    xm = well_geometry_numeric(np.array([delta_start]), p)["x_min"][0]
+    curv = float(p["d2U"](np.array([xm]))[0]) + K
+    x = xm + math.sqrt(kT / curv) * rng.standard_normal(N)
+    v = math.sqrt(kT / m) * rng.standard_normal(N)
+    Xslip = np.full(N, np.nan)
+    done = np.zeros(N, dtype=bool)
+    step = 0
+    X = X0
+    f = -dU(x) + K * (X - x)
+    hdt_m = 0.5 * dt / m
+    while step < max_steps and not done.all():
+        noise = rng.standard_normal((chunk, N))
+        for j in range(chunk):
+            if scheme == "vvo":
+                v += hdt_m * f
+                x += dt * v
+                step += 1
+                X = X0 + V * dt * step
+                f = -dU(x) + K * (X - x)
+                v += hdt_m * f
+                v *= c1
+                v += c2 * noise[j]
+            else:
+                v += hdt_m * f
+                x += 0.5 * dt * v
+                v *= c1
+                v += c2 * noise[j]
+                x += 0.5 * dt * v
+                step += 1
+                X = X0 + V * dt * step
+                f = -dU(x) + K * (X - x)
+                v += hdt_m * f
+            crossed = (x > 0.5 * a) & ~done
+            if crossed.any():
+                Xslip[crossed] = X
+                done |= crossed
+                if done.all():
+                    break
+    if not done.all():
+        raise RuntimeError("simulate_pt_langevin_numeric: %d walkers unfinished after %d "
+                           "steps" % (N - done.sum(), step))
+    deltas = K * (p["X_c"] - Xslip)
+    slip = p["F_c"] - deltas
+    return dict(slip_force=float(slip.mean()),
+                slip_force_err=float(slip.std(ddof=1) / math.sqrt(N)), deltas=deltas,
+                n_slips=N, steps=step, dt=dt, delta_start=delta_start)

@@ -156,10 +156,12 @@ void FixTriboDamp::apply_force()
   double **f = atom->f;
   const int *mask = atom->mask;
   double *qext = heat_flag ? fix_sph->heat_power() : nullptr;
+  // m gamma v in force units (ftm2v: 1 in si, micro, nano, lj; not in metal or real)
+  const double ftm2v = force->ftm2v;
   double mine[2] = {0.0, 0.0};
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const double mg = gamma * TriboSPH::atom_mass(atom, i);
+    const double mg = gamma * TriboSPH::atom_mass(atom, i) / ftm2v;
     double q = 0.0;
     for (int k = 0; k < 3; k++) {
       const double dv = v[i][k] - vdis[k];
@@ -210,11 +212,13 @@ void FixTriboDamp::end_of_step()
   double *pending = atom->dvector[ipending];
   const double c = exp(-gamma * update->dt);
   const double kB = force->boltz;
+  // kinetic energy m v^2 in energy units (mvv2e: 1 in si, micro, nano, lj; not in metal)
+  const double mvv2e = force->mvv2e;
   const auto step = (uint64_t) update->ntimestep;
   double mine[2] = {0.0, 0.0};
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const double m = TriboSPH::atom_mass(atom, i);
+    const double m = TriboSPH::atom_mass(atom, i) * mvv2e;
     double w[3];
     TriboSPH::random_normal3(
         TriboSPH::random_key(noise_seed, TriboSPH::STREAM_DAMP, tag[i], tag[i], step), w);

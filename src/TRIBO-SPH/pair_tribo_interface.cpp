@@ -386,6 +386,7 @@ void PairTriboInterface::eval(double *sums)
   const bool noise = noise_seed != 0;
   const double dt = update->dt;
   const double kB = force->boltz;
+  const double ftm2v = force->ftm2v;
   const auto step = (uint64_t) update->ntimestep;
   double power = 0.0, negative = 0.0;
 
@@ -431,9 +432,11 @@ void PairTriboInterface::eval(double *sums)
               for (double &wa : w) wa = -wa;
             const double kT = kB * 0.5 * (MAX(temp[i], 0.0) + MAX(temp[j], 0.0));
             TriboSPH::dashpot_noise(dash_n, dash_t, kT, dt, dx, rsq, w, fr);
-            // the mobility of the pair under fix tribo/sph: a held partner takes no kick
-            const double inv_mass = (fix_sph->moves(i) ? 1.0 / atom_mass(atom, i) : 0.0) +
-                (fix_sph->moves(j) ? 1.0 / atom_mass(atom, j) : 0.0);
+            // the mobility of the pair under fix tribo/sph (a held partner takes no kick),
+            // in velocity per force and time
+            const double inv_mass = ftm2v *
+                ((fix_sph->moves(i) ? 1.0 / atom_mass(atom, i) : 0.0) +
+                 (fix_sph->moves(j) ? 1.0 / atom_mass(atom, j) : 0.0));
             qdash -= TriboSPH::noise_power(fr, dv, dt, inv_mass);
             for (int a = 0; a < 3; a++) fd[a] += fr[a];
           }
