@@ -240,3 +240,30 @@ TEST_F(SecondLaw, DashpotNoiseGivesEquipartition)
 }
 
 }    // namespace
+
+namespace {
+
+// A restart file written by the plugin before form and noise (f84bb2a: the paper's springs,
+// heat slip, dashpot 2 1; 200 steps of a slider over a 3 x 3 substrate), read by this one: the
+// settings and the friction heat so far come back, and 100 more steps give the friction heat
+// that the old plugin gave (49.480296684969808 fJ, from 46.413338589340299)
+TEST_F(LammpsTest, InterfaceReadsTheRestartLayoutBeforeFormAndNoise)
+{
+  cmds({"read_restart " + source_dir() + "/unittest/data/interface-old-layout.restart",
+        "comm_modify vel yes", "pair_coeff 1 2 400 250 100 1.2", "pair_coeff 1 1 0 0 0 0.1",
+        "pair_coeff 2 2 0 0 0 0.1", "group slider type 2", "fix nve slider nve",
+        "compute p all pair tribo/interface", "thermo_style custom step c_p[2]",
+        "run 0 post no"});
+  auto heat = [this] {
+    double v = lmp->force->pair->pvector[1];
+    MPI_Bcast(&v, 1, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+    return v;
+  };
+  EXPECT_DOUBLE_EQ(heat(), 46.413338589340299);
+  int dim;
+  EXPECT_EQ(*(double *) lmp->force->pair->extract("dashpot_dt_limit", dim) < 1e300, true);
+  cmd("run 100 post no");
+  EXPECT_NEAR(heat(), 49.480296684969808, 1e-12 * 49.48);
+}
+
+}    // namespace
