@@ -367,6 +367,14 @@ TEST_F(BadInput, TriboInterface)
   cmds({"fix heat all tribo/heat Fe.thermal", "set group all temperature 300", "run 0 post no"});
 }
 
+TEST_F(BadInput, HubNeedsConsistentUnits)
+{
+  cmds({"units metal", "atom_style atomic", "lattice sc 3.0", "region box block 0 2 0 2 0 2",
+        "create_box 1 box", "create_atoms 1 box", "mass 1 55.845", "pair_style zero 3.0",
+        "pair_coeff * *", "fix hub all tribo/sph state no"});
+  EXPECT_LMP_ERROR(cmd("run 0"), "units metal is not supported");
+}
+
 TEST_F(BadInput, InterfaceNoiseNeedsHubAndHeat)
 {
   box();

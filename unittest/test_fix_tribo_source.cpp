@@ -68,6 +68,17 @@ TEST_F(TriboSource, BandMovesAtItsVelocity)
   EXPECT_NEAR(lmp->input->variable->compute_equal("c_q"), 10.0, 1e-12);
 }
 
+TEST_F(TriboSource, SourceFarAwayIsWrappedIntoTheBox)
+{
+  plate();
+  // 1500 steps at 800 um/us: the centre travels 1200 um, 30 box lengths, and is at 3 + 1200
+  // = 3 (mod 40) again (LAMMPS's minimum image stops beyond 16 box lengths)
+  cmds({"fix src top tribo/source 10.0 1.0 band 0.5 x origin 3 0 0 vel 800 0 0", "run 1500 post no",
+        "variable xq atom x*(f_src>9.999)", "compute xq top reduce max v_xq",
+        "thermo_style custom step c_xq", "run 0 post no"});
+  EXPECT_NEAR(lmp->input->variable->compute_equal("c_xq"), 3.0, 1e-9);
+}
+
 TEST_F(TriboSource, EnergyReachesTheTemperatures)
 {
   plate();

@@ -15,6 +15,7 @@
 #include "atom.h"
 #include "fix.h"
 #include "force.h"
+#include "group.h"
 #include "input.h"
 #include "modify.h"
 #include "pair.h"
@@ -192,6 +193,30 @@ TEST_F(SecondLaw, DampingAndNoiseInMetalUnits)
   // free atoms and the exact Ornstein-Uhlenbeck step: no bias but the statistics
   EXPECT_NEAR(kin.mean(), 1.0, 4 * kin.sem() + 1e-3) << "sem " << kin.sem();
   EXPECT_LT(kin.sem(), 0.02);
+}
+
+// the noise acts on velocities: atoms that fix tribo/sph does not move (outside its group)
+// keep theirs, so they stay where they are
+TEST_F(SecondLaw, LangevinNoiseLeavesAtomsTheHubDoesNotMove)
+{
+  cmds({"units micro", "atom_style atomic", "atom_modify map array", "lattice sc 3.0",
+        "region box block 0 4 0 4 0 4", "create_box 1 box", "create_atoms 1 box", "mass 1 5.0",
+        "pair_style zero 1.0", "pair_coeff * *", "region half block INF 1.9 INF INF INF INF",
+        "group moving region half", "group still subtract all moving",
+        "fix hub moving tribo/sph state no", "fix heat all tribo/heat Fe.thermal",
+        "set group all temperature 300", "fix d all tribo/damp 0.5 noise 77", "timestep 0.01",
+        "run 200 post no"});
+  const double vstill = max_atoms([this](int i) {
+    return (lmp->atom->mask[i] & lmp->group->bitmask[lmp->group->find("still")])
+        ? std::fabs(lmp->atom->v[i][0]) + std::fabs(lmp->atom->v[i][1]) + std::fabs(lmp->atom->v[i][2])
+        : 0.0;
+  });
+  const double vmoving = max_atoms([this](int i) {
+    return (lmp->atom->mask[i] & lmp->group->bitmask[lmp->group->find("moving")])
+        ? std::fabs(lmp->atom->v[i][0]) : 0.0;
+  });
+  EXPECT_EQ(vstill, 0.0);
+  EXPECT_GT(vmoving, 0.0);
 }
 
 TEST_F(SecondLaw, DashpotNoiseGivesEquipartition)

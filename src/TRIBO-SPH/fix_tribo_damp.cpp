@@ -36,7 +36,7 @@ using namespace FixConst;
 
 FixTriboDamp::FixTriboDamp(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), gamma(0.0), vdis{0.0, 0.0, 0.0}, ilevel_respa(-1), heat_flag(0),
-    noise_seed(0), ipending(-1), fix_sph(nullptr)
+    noise_seed(0), ipending(-1), dt_step(0.0), fix_sph(nullptr)
 {
   if (narg < 4) utils::missing_cmd_args(FLERR, "fix tribo/damp", error);
   propid = std::string(id) + "_HEAT";
@@ -112,10 +112,9 @@ void FixTriboDamp::init()
   if (noise_seed && !atom->tag_enable)
     error->all(FLERR, "Fix tribo/damp noise needs atom IDs (its random numbers are keyed by them)");
   if (noise_seed) ipending = TriboSPH::custom_index(lmp, propname.c_str(), 0);
-  fix_sph = nullptr;
-  if (!heat_flag) return;
+  // the hub: where the heat goes, and (with noise) which atoms it moves
   fix_sph = FixTriboSPH::find(lmp);
-  if (!fix_sph)
+  if (heat_flag && !fix_sph)
     error->all(FLERR, "Fix tribo/damp heat yes needs fix tribo/sph, whose internal energy (and "
                       "fix tribo/heat's temperature) receive the heat");
 }
@@ -140,6 +139,9 @@ void FixTriboDamp::post_force_respa(int vflag, int ilevel, int /*iloop*/)
 
 void FixTriboDamp::post_force(int /*vflag*/)
 {
+  // the step's time step, for the update after it (fix tribo/sph adapt yes may change
+  // update->dt in its end_of_step first)
+  dt_step = update->dt;
   if (noise_seed)
     book_pending();
   else
@@ -156,7 +158,7 @@ void FixTriboDamp::apply_force()
   double **f = atom->f;
   const int *mask = atom->mask;
   double *qext = heat_flag ? fix_sph->heat_power() : nullptr;
-  // m gamma v in force units (ftm2v: 1 in si, micro, nano, lj; not in metal or real)
+  // m gamma v in force units (ftm2v: 1 in si, micro, nano, cgs, lj; not in metal or real)
   const double ftm2v = force->ftm2v;
   double mine[2] = {0.0, 0.0};
   for (int i = 0; i < atom->nlocal; i++) {
@@ -210,14 +212,17 @@ void FixTriboDamp::end_of_step()
   const tagint *tag = atom->tag;
   const double *temp = atom->temperature;
   double *pending = atom->dvector[ipending];
-  const double c = exp(-gamma * update->dt);
+  const double c = exp(-gamma * dt_step);
   const double kB = force->boltz;
-  // kinetic energy m v^2 in energy units (mvv2e: 1 in si, micro, nano, lj; not in metal)
+  // kinetic energy m v^2 in energy units (mvv2e: 1 in si, micro, nano, cgs, lj; not in metal
+  // or real)
   const double mvv2e = force->mvv2e;
   const auto step = (uint64_t) update->ntimestep;
   double mine[2] = {0.0, 0.0};
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
+    // the update acts on velocities: atoms fix tribo/sph does not move keep theirs
+    if (fix_sph && !fix_sph->moves(i)) continue;
     const double m = TriboSPH::atom_mass(atom, i) * mvv2e;
     double w[3];
     TriboSPH::random_normal3(

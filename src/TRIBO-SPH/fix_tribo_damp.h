@@ -45,6 +45,7 @@ class FixTriboDamp : public Fix {
   std::string propid, propname;
   TriboSPH::PropertyFixes props;
   int ipending;
+  double dt_step;    // the time step of the step the update follows
   TriboSPH::RunningTotal booked;     // heat booked
   class FixTriboSPH *fix_sph;
 

@@ -147,10 +147,13 @@ void FixTriboSource::post_force(int /*vflag*/)
   const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
   const double t = elapsed() - tstart;
-  const double centre[3] = {origin[0] + vel[0] * t, origin[1] + vel[1] * t,
-                            origin[2] + vel[2] * t};
+  double centre[3] = {origin[0] + vel[0] * t, origin[1] + vel[1] * t, origin[2] + vel[2] * t};
+  // into the periodic box, so that the distances below are one image away however far the
+  // source has travelled
+  domain->remap(centre);
   const double p = flux * area;
-  const double side = sqrt(area);
+  // the extent of an atom across the band: in 2d A is a length
+  const double side = (domain->dimension == 2) ? area : sqrt(area);
   double *q = fix_sph->heat_power();
   double mine = 0.0;
   for (int i = 0; i < nlocal; i++) {

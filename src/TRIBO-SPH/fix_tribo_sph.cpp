@@ -235,6 +235,11 @@ void FixTriboSPH::init()
                       "needs every force at every step; use run_style verlet",
                update->integrate_style);
   TriboSPH::require_timestep(lmp, "Fix tribo/sph");
+  if (force->ftm2v != 1.0 || force->mvv2e != 1.0)
+    error->all(FLERR, "Fix tribo/sph integrates dv/dt = f/m and u with m v^2 as energy, which "
+                      "hold in unit styles where force*time/mass is a velocity and mass*velocity^2 "
+                      "an energy (si, micro, nano, cgs, lj); units {} is not supported",
+               update->unit_style);
   find_state();
   if (!has_materials() && evolve)
     error->all(FLERR, "Fix tribo/sph needs pair style tribo/sph (alone or in a hybrid) to "

@@ -48,7 +48,7 @@ PairTriboInterface::PairTriboInterface(LAMMPS *lmp) :
     Pair(lmp), form(FORM_PAPER), heat_rule(HEAT_WORK), conduction_flag(0), dash_n(0.0),
     dash_t(0.0), noise_seed(0), kx(nullptr), ky(nullptr), kz(nullptr), r0(nullptr), cut(nullptr),
     nmax(0), fint(nullptr), qint(nullptr), ncontact(nullptr), nnegative(0.0), cond_on(0),
-    dash_dtmax(1.0e300), fix_sph(nullptr)
+    dash_dtmax(1.0e300), single_warned(false), fix_sph(nullptr)
 {
   restartinfo = 1;
   writedata = 1;
@@ -383,7 +383,8 @@ void PairTriboInterface::eval(double *sums)
   const double eps = COND ? fix_sph->regulariser() : 0.0;
   // loop-invariant, predicted once: the dashpot and its noise
   const bool dashpot = dash_n > 0.0 || dash_t > 0.0;
-  const bool noise = noise_seed != 0;
+  // (none while minimizing: a random force would stay fixed over the whole minimization)
+  const bool noise = noise_seed != 0 && update->whichflag != 2;
   const double dt = update->dt;
   const double kB = force->boltz;
   const double ftm2v = force->ftm2v;
@@ -648,6 +649,13 @@ double PairTriboInterface::single(int i, int j, int itype, int jtype, double rsq
     for (int a = 0; a < 3; a++) dx[a] = x[i][a] - x[j][a];
   }
   const double k[3] = {kx[itype][jtype], ky[itype][jtype], kz[itype][jtype]};
+  if (!single_warned && (k[0] != k[1] || k[1] != k[2])) {
+    single_warned = true;
+    error->warning(FLERR, "Pair tribo/interface single() with anisotropic springs (types {} {}): "
+                          "its force is not central, fforce is only F.r/r^2 (compute "
+                          "group/group sees that part); compute pair/local p1 p2 p3 give the "
+                          "components", itype, jtype);
+  }
   double energy = 0.0;
   if (form == FORM_CONSERVATIVE)
     energy = TriboSPH::interface_force_conservative(k, rc, dx, r, svector);

@@ -71,6 +71,7 @@ class PairTriboInterface : public Pair, public TriboSPH::HubClient {
 
   int cond_on;
   double dash_dtmax;       // the dashpot's stable time step at the last setup (1e300: none)
+  bool single_warned;      // single()'s warning on anisotropic springs, once
   FixTriboSPH *fix_sph;    // where the heat goes (optional without contact conduction)
 
   void allocate();
