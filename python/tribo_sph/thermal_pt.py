@@ -280,6 +280,25 @@ def _sdg_delta(V, kT, p, regime, omega0):
     return brentq(h, lo, hi, xtol=1e-15 * hi, rtol=1e-14, maxiter=500)
 
 
+def _slip_moments(d, r, KV, geo):
+    """The distribution of the slip load delta on the grid d (from the spinodal up), from the
+    escape rate r(delta) at the loading rate KV: survival S = exp(-G), G = int r d delta / KV
+    from delta to the grid's end, density r S / KV, the probability p_spinodal of reaching
+    the spinodal, and the mean and standard deviation of delta."""
+    dd = np.diff(d)
+    seg = 0.5 * (r[1:] + r[:-1]) * dd / KV
+    G = np.concatenate([np.cumsum(seg[::-1])[::-1], [0.0]])
+    S = np.exp(-G)
+    pdf = r / KV * S
+    p0 = float(S[0])
+    one_minus_S = -np.expm1(-G)
+    mean = float(np.sum(0.5 * (one_minus_S[1:] + one_minus_S[:-1]) * dd))
+    c2 = (d - mean) ** 2 * pdf
+    var = float(np.sum(0.5 * (c2[1:] + c2[:-1]) * dd)) + p0 * mean ** 2
+    return dict(delta=d, G=G, S=S, pdf=pdf, p_spinodal=p0, mean=mean,
+                std=math.sqrt(max(var, 0.0)), geometry=geo)
+
+
 def slip_distribution(V, T, params, kB=1.0, regime="kramers", omega0=None, model="exact",
                       n=4000):
     """The distribution of the load delta = F_c - F at which the tip leaves the well, at
@@ -320,18 +339,7 @@ def slip_distribution(V, T, params, kB=1.0, regime="kramers", omega0=None, model
     else:
         raise ValueError("model must be 'exact' or 'cusp'")
     r = np.nan_to_num(r, nan=0.0)
-    dd = np.diff(d)
-    seg = 0.5 * (r[1:] + r[:-1]) * dd / (K * V)
-    G = np.concatenate([np.cumsum(seg[::-1])[::-1], [0.0]])
-    S = np.exp(-G)
-    pdf = r / (K * V) * S
-    p0 = float(S[0])
-    one_minus_S = -np.expm1(-G)
-    mean = float(np.sum(0.5 * (one_minus_S[1:] + one_minus_S[:-1]) * dd))
-    c2 = (d - mean) ** 2 * pdf
-    var = float(np.sum(0.5 * (c2[1:] + c2[:-1]) * dd)) + p0 * mean ** 2
-    std = math.sqrt(max(var, 0.0))
-    return dict(delta=d, G=G, S=S, pdf=pdf, p_spinodal=p0, mean=mean, std=std, geometry=geo)
+    return _slip_moments(d, r, K * V, geo)
 
 
 def _delta_max(p):
@@ -756,18 +764,7 @@ def slip_distribution_numeric(V, T, params, kB=1.0, regime="kramers", omega0=Non
     geo = well_geometry_numeric(d, p)
     r = np.nan_to_num(exact_rate_numeric(None, T, p, kB, regime, omega0, geometry=geo,
                                          transverse=transverse), nan=0.0)
-    dd = np.diff(d)
-    seg = 0.5 * (r[1:] + r[:-1]) * dd / (K * V)
-    G = np.concatenate([np.cumsum(seg[::-1])[::-1], [0.0]])
-    S = np.exp(-G)
-    pdf = r / (K * V) * S
-    p0 = float(S[0])
-    one_minus_S = -np.expm1(-G)
-    mean = float(np.sum(0.5 * (one_minus_S[1:] + one_minus_S[:-1]) * dd))
-    c2 = (d - mean) ** 2 * pdf
-    var = float(np.sum(0.5 * (c2[1:] + c2[:-1]) * dd)) + p0 * mean ** 2
-    return dict(delta=d, G=G, S=S, pdf=pdf, p_spinodal=p0, mean=mean,
-                std=math.sqrt(max(var, 0.0)), geometry=geo)
+    return _slip_moments(d, r, K * V, geo)
 
 
 def sdg_force_numeric(V, T, params, kB=1.0, kind="exact", regime="kramers", omega0=None,
