@@ -171,7 +171,6 @@ class TestRunDirectory(unittest.TestCase):
         os.makedirs(run)
         x = np.arange(0, 10.0, 0.025)
         mu = stick_slip(x)
-        fn = np.full_like(x, 100.0)
         with open(os.path.join(run, "mu.dat"), "w") as f:
             f.write("# Time-averaged data for fix mu\n# TimeStep v_dist c_mu[1] ...\n")
             for i, (xi, m) in enumerate(zip(x, mu)):
@@ -285,6 +284,5 @@ class TestStudy(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-    import unittest_main
-    sys.exit(unittest_main.main(__name__))
+    from tribo_sph.testing import main
+    sys.exit(main(__name__))

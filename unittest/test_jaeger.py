@@ -8,7 +8,6 @@ brute-force midpoint sum, the shape of dT(X), the 1-D high-Pe constants, Blok's 
 Ends with a line 'N passed, N failed' and exits non-zero on any failure."""
 
 import math
-import os
 import sys
 import unittest
 
@@ -308,6 +307,5 @@ class TestBlok(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-    import unittest_main
-    sys.exit(unittest_main.main(__name__))
+    from tribo_sph.testing import main
+    sys.exit(main(__name__))

@@ -10,7 +10,6 @@ About 30 s on one core.  Ends with a line 'N passed, N failed' and exits non-zer
 failure."""
 
 import math
-import os
 import sys
 import unittest
 
@@ -338,6 +337,5 @@ class TestFit(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-    import unittest_main
-    sys.exit(unittest_main.main(__name__))
+    from tribo_sph.testing import main
+    sys.exit(main(__name__))

@@ -4,7 +4,7 @@ bench/thermal-pt/in.thermal-pt: 256 tips, each in its own substrate channel of p
 tribo/interface springs, pulled by fix tribo/pt, in a Langevin bath of fix tribo/damp noise),
 on 1 rank, about 30-40 s of LAMMPS: the friction law of Sang, Dube and Grant (PRL 87, 174301,
 2001) against its prediction from the landscape, computed here independently of the plugin
-(bench/thermal-pt/thermal_pt_study.py: the channel's potential in closed form,
+(tribo_sph.thermal_pt_scene: the channel's potential in closed form,
 tribo_sph.thermal_pt for F_c, lambda and the Kramers-Langer rates).
 usage: test_thermal_pt_scene.py <lmp> <plugin dir> <potentials dir>
 
@@ -38,15 +38,12 @@ import subprocess
 import sys
 import tempfile
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-BENCH = os.path.join(HERE, "..", "bench", "thermal-pt")
-sys.path.insert(0, HERE)
-sys.path.insert(0, BENCH)
-sys.path.insert(0, os.path.join(HERE, "..", "python"))
-from scene_run import Checks                                               # noqa: E402
-import thermal_pt_study as study                                           # noqa: E402
-from tribo_sph import thermal_pt as tp                                     # noqa: E402
+from scene_run import Checks
+from tribo_sph import thermal_pt as tp
+from tribo_sph import thermal_pt_scene as study
 
+SCENE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "bench", "thermal-pt",
+                     "in.thermal-pt")
 lmp, plugindir, potentials = sys.argv[1:4]
 check = Checks()
 V1, V2 = 0.05, 0.5
@@ -59,7 +56,7 @@ def run(out, V, T, nwin, seed):
     os.makedirs(out)
     env = dict(os.environ, LAMMPS_PLUGIN_PATH=plugindir, LAMMPS_POTENTIALS=potentials,
                OMP_NUM_THREADS="1")
-    cmd = [lmp, "-in", os.path.join(BENCH, "in.thermal-pt"),
+    cmd = [lmp, "-in", SCENE,
            *study.lammps_vars(V, T, nwin, p, seed), "-var", "out", out,
            "-log", os.path.join(out, "log.lammps"), "-screen", "none"]
     r = subprocess.run(cmd, env=env, cwd=out, stdin=subprocess.DEVNULL, capture_output=True,

@@ -276,7 +276,6 @@ def figures(results, figdir):
     import matplotlib.pyplot as plt
 
     os.makedirs(figdir, exist_ok=True)
-    by = {os.path.basename(r["run"].rstrip("/")): r for r in results}
     base_load = min(r["load_nN"] for r in results)
     temps0 = {r["run"]: read_ave(f"{r['run']}/temps.dat")[0, 1] for r in results}
     # the velocity sweep: the runs at the lowest load and the common start temperature

@@ -495,6 +495,18 @@ def fit_sdg(V, F, T=None, kB=1.0, params=None, sigma=None):
 
 # --------------------------------------------------------------------------- Langevin
 
+def _start_delta(V, kT, p, delta_start=None):
+    """The load at which the walkers start, by default where SDG's estimate of the hazard is
+    ~exp(-12): even a rate 100 x the theory's lets fewer than 1e-3 of them escape before it;
+    capped below the spinodal's range."""
+    if delta_start is None:
+        dT = (kT / p["lam"]) ** (2.0 / 3.0)
+        d_s = max(_sdg_delta(V, kT, p, "kramers", None), dT)
+        u_s = p["lam"] * d_s ** 1.5 / kT
+        delta_start = max(d_s * ((u_s + 12.0) / u_s) ** (2.0 / 3.0), d_s + 3.0 * dT)
+    return min(float(delta_start), 0.95 * _delta_max(p))
+
+
 def simulate_pt_langevin(V, T, params, kB=1.0, n_walkers=1000, dt=None, mode="window",
                          delta_start=None, n_cycles=2, seed=0, max_steps=10 ** 7, chunk=512):
     """Brute-force reference: BAOAB Langevin dynamics of the same model (module doc), many
@@ -536,14 +548,7 @@ def simulate_pt_langevin(V, T, params, kB=1.0, n_walkers=1000, dt=None, mode="wi
 
     if mode not in ("window", "cycles"):
         raise ValueError("mode must be 'window' or 'cycles'")
-    if delta_start is None:
-        # where SDG's estimate of the hazard is ~exp(-12): even a rate 100 x the theory's
-        # lets fewer than 1e-3 of the walkers escape before the start
-        dT = (kT / p["lam"]) ** (2.0 / 3.0)
-        d_s = max(_sdg_delta(V, kT, p, "kramers", None), dT)
-        u_s = p["lam"] * d_s ** 1.5 / kT
-        delta_start = max(d_s * ((u_s + 12.0) / u_s) ** (2.0 / 3.0), d_s + 3.0 * dT)
-    delta_start = min(float(delta_start), 0.95 * _delta_max(p))
+    delta_start = _start_delta(V, kT, p, delta_start)
     X0 = p["X_c"] - delta_start / K
     xm = well_geometry(np.array([delta_start]), p)["x_min"][0]
     x = xm + math.sqrt(kT / _d2W(xm, p)) * rng.standard_normal(N)     # harmonic Gaussian
@@ -869,12 +874,7 @@ def simulate_pt_langevin_numeric(V, T, params, kB=1.0, n_walkers=1000, dt=None,
     N = int(n_walkers)
     c1 = math.exp(-g * dt)
     c2 = math.sqrt((1.0 - c1 * c1) * kT / m)
-    if delta_start is None:
-        dT = (kT / p["lam"]) ** (2.0 / 3.0)
-        d_s = max(_sdg_delta(V, kT, p, "kramers", None), dT)
-        u_s = p["lam"] * d_s ** 1.5 / kT
-        delta_start = max(d_s * ((u_s + 12.0) / u_s) ** (2.0 / 3.0), d_s + 3.0 * dT)
-    delta_start = min(float(delta_start), 0.95 * _delta_max(p))
+    delta_start = _start_delta(V, kT, p, delta_start)
     X0 = p["X_c"] - delta_start / K
     xm = well_geometry_numeric(np.array([delta_start]), p)["x_min"][0]
     curv = float(p["d2U"](np.array([xm]))[0]) + K

@@ -1,6 +1,6 @@
-"""The runner of the Python unit tests (test_analysis.py, test_jaeger.py, test_thermal_pt.py):
-runs the TestCase classes of the calling module, prints 'N passed, N failed' and returns the
-exit status (non-zero on any failure, or when nothing ran)."""
+"""The runner of the package's Python unit tests (unittest/test_analysis.py, test_jaeger.py,
+test_thermal_pt.py): runs the TestCase classes of the calling module, prints 'N passed, N
+failed' and returns the exit status (non-zero on any failure, or when nothing ran)."""
 import sys
 import unittest
 
