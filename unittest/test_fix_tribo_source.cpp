@@ -1,7 +1,9 @@
 // fix tribo/source: the band's power is q times its area wherever it stands on the lattice
-// (the partial-cell weights), it moves at V, its energy reaches the temperatures (sum of
-// m Cp dT against the energy put in), it continues across a restart, and bad input stops
-// with a clear error.  The check against Jaeger's solution is unittest/test_jaeger_scene.py.
+// (the partial-cell weights against the closed form), it moves at V and wraps around the
+// periodic box, it continues across a restart, and bad input stops with a clear error.  That
+// its energy reaches the temperatures (sum of m Cp dT against the energy put in) is a
+// bookkeeping check of the heat path.  The physics, against Jaeger's solution, is
+// unittest/test_jaeger_scene.py.
 
 #include "tribo_test.h"
 

@@ -8,13 +8,14 @@ Checks: the maximum of the top layer's temperature rise lies within 3 % of Jaege
 particles' depth a/2 at both resolutions (bench/jaeger's study: -2.6 % and -2.1 %, from the
 truncated kernel at the free surface and the cell of the top particles), the error falls
 with resolution, the profile over -3l..2l is within 2.5 % rms of the solution's maximum, the
-maximum lies behind the centre of the band as Jaeger's does, and the energy the source put
-in is in the solid (sum m Cp dT to 0.5 %: no heat is lost at the free surfaces).
+maximum lies behind the centre of the band as Jaeger's does.  A bookkeeping check beside them: the energy the
+source put in is found as sum m Cp dT to 0.5 % (the conduction conserves energy pair by pair
+by construction; this checks the path from the source through u to T).
 And the heat partition of a sliding pad (examples/moving-source/in.blok, Pe 5, l/a 4): the
 substrate's share within 5 % of Blok's postulate with the model's own contact resistance
 (half a spacing of iron between the pad's heated layer and the substrate's surface; the
-conduction at the free surfaces is 2-3 % low at this resolution, as above), below Blok's
-without it, and the energy closed to 1e-3."""
+conduction at the free surfaces is 2-3 % low at this resolution, as above), and below Blok's
+without it; the closure of the energy to 1e-3 is bookkeeping."""
 import os
 import subprocess
 import sys
@@ -63,7 +64,7 @@ with tempfile.TemporaryDirectory() as top:
                       open(os.path.join(out, "log.lammps")).read(), re.M)
         energy_in, srise, mass = (float(v) for v in m.groups())
         stored = mass * 450.2 * srise
-        check(f"the source's energy is in the solid (l/a {res})",
+        check(f"the source's energy is in the solid (l/a {res}, bookkeeping)",
               abs(stored / energy_in - 1) < 5e-3, f"{stored:.6g} / {energy_in:.6g}")
     out = os.path.join(top, "blok")
     os.makedirs(out)
@@ -82,7 +83,7 @@ with tempfile.TemporaryDirectory() as top:
               abs(b["f2"] / b["f2_circuit"] - 1) < 0.05, f"{b['f2']:.4f} / {b['f2_circuit']:.4f}")
         check("below Blok's without contact resistance", b["f2"] < b["f2_blok"],
               f"{b['f2']:.4f} < {b['f2_blok']:.4f}")
-        check("the heat's energy closes", b["closure"] < 1e-3, f"{b['closure']:.2e}")
+        check("the heat's energy closes (bookkeeping)", b["closure"] < 1e-3, f"{b['closure']:.2e}")
 if len(errors) == 2:
     check("the error falls with resolution", abs(errors[8]) < abs(errors[4]), f"{errors}")
 check.finish()
