@@ -167,7 +167,7 @@ if(ENABLE_TESTING)
   # the same plugin with the scalar pair loop, so that the pair tests check both loops
   if(TRIBO_SPH_AVX512)
     add_tribosph_plugin(tribosph_scalar tribosph_scalar)
-    target_compile_definitions(tribosph_scalar PRIVATE TRIBO_SPH_SIMD=0)
+    target_compile_definitions(tribosph_scalar PRIVATE TRIBO_SPH_SIMD=0 TRIBO_SPH_SIMD_MIXED=0)
   endif()
   add_subdirectory(unittest)
 endif()

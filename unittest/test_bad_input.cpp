@@ -50,6 +50,32 @@ TEST_F(BadInput, PairStyleKeywords)
                    "mechanics no and conduction no computes nothing");
   EXPECT_LMP_ERROR(cmd("pair_style tribo/sph mechanics no conduction yes astress 0.3"),
                    "astress 0.3 acts on the stress, which mechanics no");
+  EXPECT_LMP_ERROR(cmd("pair_style tribo/sph precision single"),
+                   "precision must be 'double' or 'mixed', got 'single'");
+  EXPECT_LMP_ERROR(cmd("pair_style tribo/sph precision"), "pair_style tribo/sph precision");
+}
+
+// precision mixed refuses units in which the pair terms leave single precision's safe range:
+// iron particles of 10 nm in SI (1/h^5 about 4e39); the same scene runs in double, and units
+// micro at 0.855 um runs mixed
+TEST_F(BadInput, MixedPrecisionOutsideTheSingleRange)
+{
+  cmds({"units si", "atom_style atomic", "lattice sc 1e-8", "region box block 0 4 0 4 0 4",
+        "create_box 1 box", "create_atoms 1 box", "mass 1 7.86e-21", "comm_modify vel yes",
+        "neighbor 3e-9 bin", "pair_style tribo/sph precision mixed",
+        "pair_coeff 1 1 7860 1.7e11 8.2e10", "fix sph all tribo/sph"});
+  EXPECT_LMP_ERROR(cmd("run 0"), "Pair style tribo/sph precision mixed: for type 1 the kernel "
+                                 "gradient 1/h\\^5 spans [0-9.e+]+ to [0-9.e+]+ in these units, "
+                                 "beyond what single precision holds safely");
+  cmds({"pair_style tribo/sph precision double", "pair_coeff 1 1 7860 1.7e11 8.2e10",
+        "run 0 post no"});
+}
+
+TEST_F(BadInput, MixedPrecisionInMicroUnitsRuns)
+{
+  box();
+  cmds({"pair_style tribo/sph precision mixed", "pair_coeff * * 7.86 1.075e8 5.25e7",
+        "fix sph all tribo/sph", "run 0 post no"});
 }
 
 TEST_F(BadInput, PairCoeff)

@@ -72,6 +72,37 @@ TEST(Kernel, ExponentialMatchesTheLibraryToTwoUlp)
   EXPECT_GT(exp_neg(-1.0e300), 0.0);
 }
 
+// the mixed pass's exponential: single precision, to 2 float ulp (2^-22 relative) of exp in
+// double over its whole range; and the kernel gradient in float against the double one
+TEST(Kernel, SinglePrecisionExponentialToTwoFloatUlp)
+{
+  std::mt19937_64 gen(2027);
+  std::uniform_real_distribution<float> wide(-87.0f, 0.0f), narrow(-16.0f, 0.0f);
+  double worst = 0.0;
+  for (int k = 0; k < 200000; k++) {
+    const float x = (k % 2) ? wide(gen) : narrow(gen);
+    const double ref = std::exp(static_cast<double>(x));
+    worst = std::max(worst, std::fabs(exp_neg(x) - ref) / ref);
+  }
+  EXPECT_LT(worst, std::ldexp(1.0, -22));
+  EXPECT_EQ(exp_neg(0.0f), 1.0f);
+  EXPECT_EQ(exp_neg(-std::log(2.0f) * 10.0f), std::ldexp(1.0f, -10));
+  EXPECT_GT(exp_neg(-1.0e30f), 0.0f);    // clamped at exp(-87), never a denormal or 0
+  EXPECT_TRUE(std::isnormal(exp_neg(-1.0e30f)));
+
+  // kernel_f_inv in float within 8 float ulp of its largest value (at r = 0), over the
+  // support (3h): where (7/2 - q^2) cancels the error is absolute, not relative
+  double kworst = 0.0;
+  const double h = 1.03, fmax = std::fabs(kernel_f_inv(0.0, 1.0 / h));
+  for (int k = 0; k <= 3000; k++) {
+    const double r = 1.0e-3 * k * h * 3.0;
+    const double ref = kernel_f_inv(r * r, 1.0 / h);
+    const float got = kernel_f_inv(static_cast<float>(r * r), 1.0f / static_cast<float>(h));
+    kworst = std::max(kworst, std::fabs(got - ref) / fmax);
+  }
+  EXPECT_LT(kworst, 8.0 * std::ldexp(1.0, -24));
+}
+
 TEST(Kernel, ValuesAtKnownPoints)
 {
   EXPECT_NEAR(kernel_w(0.0, 1.0), 2.5 / std::pow(M_PI, 1.5), 1.0e-15);
@@ -196,7 +227,7 @@ TEST(Compaction, KeepsTheNeighboursInsideTheSupportInOrder)
     const int cap = std::max(jnum, 1);
     std::vector<int> js(cap);
     std::vector<double> c(5 * cap);
-    const Compacted out = {js.data(), &c[0], &c[cap], &c[2 * cap], &c[3 * cap], &c[4 * cap]};
+    const Compacted<double> out = {js.data(), &c[0], &c[cap], &c[2 * cap], &c[3 * cap], &c[4 * cap]};
     const int n = compact_neighbours(jlist.data(), jnum, mask, x.data(), h.data(), hstride, xi,
                                      yi, zi, hi, kcutsq, out);
     int expect = 0;

@@ -12,6 +12,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <iostream>
 #include <map>
 #include <random>
 
@@ -51,6 +52,7 @@ struct Options {
   bool newton, adaptive, stress, heat;
   double astress;    // Monaghan's artificial stress factor (0: off)
   bool mech = true;  // off: conduction alone (pair_style tribo/sph mechanics no)
+  bool mixed = false;  // the pair terms in single precision (pair_style tribo/sph precision mixed)
 };
 
 const double ETA = 1.2, KCUT = 3.0, VA = 0.1, VB = 0.1, EPS = 0.01;
@@ -181,9 +183,11 @@ TEST_P(PairBruteForce, RatesMatchIndependentSum)
   for (const auto &a : p)
     cmd(fmt::format("create_atoms {} single {:.17g} {:.17g} {:.17g} units box", a.type, a.x[0],
                     a.x[1], a.x[2]));
-  cmd(fmt::format("pair_style tribo/sph h {} stress {} conduction {} astress {} mechanics {}",
+  cmd(fmt::format("pair_style tribo/sph h {} stress {} conduction {} astress {} mechanics {} "
+                  "precision {}",
                   o.adaptive ? "adaptive hmax 1.2" : "fixed", o.stress ? "elastic" : "none",
-                  o.heat ? "yes" : "no", o.astress, o.mech ? "yes" : "no"));
+                  o.heat ? "yes" : "no", o.astress, o.mech ? "yes" : "no",
+                  o.mixed ? "mixed" : "double"));
   cmds({"pair_coeff 1 1 7.86 1.075e8 5.25e7", "pair_coeff 2 2 8.9 1.4e8 4.8e7", "pair_coeff 1 2",
         "fix sph all tribo/sph"});
   if (o.heat) cmd("fix heat all tribo/heat Fe.thermal");
@@ -218,16 +222,34 @@ TEST_P(PairBruteForce, RatesMatchIndependentSum)
   const double *drho = dvec("tribo_drho_prev");
   const double *dedt = dvec("tribo_de_prev");
   double **ds = darr("tribo_ds_prev");
-  const double tol = 1.0e-10;
+  // the mixed pass: single-precision pair terms; the largest error of a rate, over its largest
+  // value, measured 3.8e-7 (18 Dec 2026, printed below); the bound is 1e-6
+  const double tol = o.mixed ? 1.0e-6 : 1.0e-10;
   int checked = 0;
+  double worst[4] = {0.0, 0.0, 0.0, 0.0};
   for (int i = 0; i < atom->nlocal; i++) {
     const auto &r = ref[atom->tag[i] - 1];
-    for (int k = 0; k < 3; k++) EXPECT_NEAR(atom->f[i][k], r.force[k], tol * fscale) << i;
+    for (int k = 0; k < 3; k++) {
+      EXPECT_NEAR(atom->f[i][k], r.force[k], tol * fscale) << i;
+      if (o.mech) worst[0] = std::max(worst[0], std::fabs(atom->f[i][k] - r.force[k]) / fscale);
+    }
     EXPECT_NEAR(drho[i], r.drho, tol * rscale);
     EXPECT_NEAR(dedt[i], r.dedt, tol * escale);
-    for (int c = 0; c < 6; c++)
-      EXPECT_NEAR(ds[i][c], o.stress ? r.ds(sidx[c][0], sidx[c][1]) : 0.0, tol * sscale + 1e-300);
+    if (o.mech) worst[1] = std::max(worst[1], std::fabs(drho[i] - r.drho) / rscale);
+    worst[2] = std::max(worst[2], std::fabs(dedt[i] - r.dedt) / escale);
+    for (int c = 0; c < 6; c++) {
+      const double want = o.stress ? r.ds(sidx[c][0], sidx[c][1]) : 0.0;
+      EXPECT_NEAR(ds[i][c], want, tol * sscale + 1e-300);
+      if (o.stress) worst[3] = std::max(worst[3], std::fabs(ds[i][c] - want) / sscale);
+    }
     checked++;
+  }
+  if (o.mixed) {
+    double all[4];
+    MPI_Allreduce(worst, all, 4, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+    std::cout << fmt::format("[ mixed    ] largest error / largest value: force {:.2e}, d rho/dt "
+                             "{:.2e}, du/dt {:.2e}, dS/dt {:.2e}\n",
+                             all[0], all[1], all[2], all[3]);
   }
   int total = 0;
   MPI_Allreduce(&checked, &total, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
@@ -245,12 +267,16 @@ INSTANTIATE_TEST_SUITE_P(
                       Options{true, false, false, false, 0.0}, Options{false, false, false, true, 0.0},
                       Options{true, true, true, true, 0.3}, Options{false, false, true, false, 0.3},
                       Options{true, false, false, true, 0.0, false},
-                      Options{false, true, false, true, 0.0, false}),
+                      Options{false, true, false, true, 0.0, false},
+                      Options{true, false, true, true, 0.0, true, true},
+                      Options{false, true, true, true, 0.3, true, true},
+                      Options{true, false, false, true, 0.0, false, true}),
     [](const ::testing::TestParamInfo<Options> &info) {
       const Options &o = info.param;
       return std::string(o.newton ? "NewtonOn" : "NewtonOff") + (o.adaptive ? "Adaptive" : "Fixed") +
           (o.stress ? "Stress" : "NoStress") + (o.heat ? "Heat" : "NoHeat") +
-          (o.astress > 0.0 ? "ArtificialStress" : "") + (o.mech ? "" : "ConductionAlone");
+          (o.astress > 0.0 ? "ArtificialStress" : "") + (o.mech ? "" : "ConductionAlone") +
+          (o.mixed ? "Mixed" : "");
     });
 
 // tribo/sph/omp (package omp 2) equals tribo/sph: forces, rates and virial of one evaluation
@@ -320,6 +346,59 @@ INSTANTIATE_TEST_SUITE_P(Newton, PairOMP, ::testing::Values("on", "off"),
                          [](const ::testing::TestParamInfo<const char *> &i) {
                            return std::string("Newton") + (i.param[1] == 'n' ? "On" : "Off");
                          });
+
+// precision mixed is a setting of the restart file: a restarted run computes the mixed pass's
+// forces bit for bit, which differ from the double pass's (by about 1e-7 of the largest)
+class PairPrecision : public TriboTest::LammpsTest {
+ protected:
+  void block(const std::string &precision)
+  {
+    cmds({"units micro", "atom_style atomic", "atom_modify map array", "boundary p p f",
+          "lattice sc 0.855", "region box block 0 6 0 6 -0.5 5.5", "create_box 1 box",
+          "create_atoms 1 box", "mass 1 4.9128", "comm_modify vel yes",
+          "pair_style tribo/sph precision " + precision, "pair_coeff 1 1 7.86 1.075e8 5.25e7"});
+    state();
+  }
+  void state()
+  {
+    cmds({"fix sph all tribo/sph", "fix heat all tribo/heat Fe.thermal",
+          "variable t atom 300+20*sin(x)*cos(y)", "set group all temperature v_t",
+          "variable r atom 7.86*(1+0.03*sin(2*x+z))", "set group all d_tribo_rho v_r",
+          "velocity all create 300.0 17 loop geom units box", "run 0 post no"});
+  }
+  std::vector<double> forces()
+  {
+    std::vector<double> f(3 * 216, 0.0), all(f.size());
+    for (int i = 0; i < lmp->atom->nlocal; i++)
+      for (int k = 0; k < 3; k++) f[3 * (lmp->atom->tag[i] - 1) + k] = lmp->atom->f[i][k];
+    MPI_Allreduce(f.data(), all.data(), (int) f.size(), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    return all;
+  }
+};
+
+TEST_F(PairPrecision, MixedSurvivesARestart)
+{
+  block("double");
+  const auto fdouble = forces();
+  close();
+  open();
+  block("mixed");
+  const auto fmixed = forces();
+  cmd("write_restart tribotest_precision.restart");
+  close();
+  open();
+  cmd("read_restart tribotest_precision.restart");
+  state();
+  const auto frestart = forces();
+  double scale = 0.0, differs = 0.0;
+  for (size_t k = 0; k < fmixed.size(); k++) {
+    scale = std::max(scale, std::fabs(fdouble[k]));
+    differs = std::max(differs, std::fabs(fmixed[k] - fdouble[k]));
+    EXPECT_EQ(frestart[k], fmixed[k]) << k;
+  }
+  EXPECT_GT(differs, 1e-9 * scale);    // the two passes are not the same
+  EXPECT_LT(differs, 1e-6 * scale);
+}
 
 // The tensile instability and its remedy: an iron block stretched along x at a constant rate
 // (fix deform with remap v, periodic) pairs up its lattice planes at about 1 % strain; with

@@ -25,6 +25,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 #include <vector>
 
 using namespace LAMMPS_NS;
@@ -35,15 +36,23 @@ using TriboSPH::atom_mass;
 // allocated only when the term is on, so that the pass without it reads no more memory)
 enum { PA0 = 0, PH = 6, PC, PM, PK, PT, PRHO, PVOL, NPREP };
 enum { AR0 = 0, ADP = 6, NAPREP };
+// the same in single precision for the mixed pass: one 64-byte cache line per atom, with T as
+// a high and a low part and the velocity (the mixed pass reads neither prep nor atom->v)
+enum { FA0 = 0, FC = 6, FM, FRHO, FH, FK, FTHI, FTLO, FVX, FVY, FVZ, NPREPF };
+enum { FAR0 = 0, FADP = 6, NAPREPF = 8 };
+static_assert(NPREPF == 16, "the mixed pass's record is one 64-byte cache line");
 // added to the kernel cutoff in restart files that hold the per-type models
 static constexpr double RESTART_MODELS = 1000.0;
+// the precision times this plus the heat rule: one word of the restart settings
+static constexpr int RESTART_PRECISION = 16;
 
 /* ---------------------------------------------------------------------- */
 
 PairTriboSPH::PairTriboSPH(LAMMPS *lmp) :
     Pair(lmp), rho0(nullptr), bulk(nullptr), shear(nullptr), matflag(nullptr), hcut(nullptr),
     drho(nullptr), dedt(nullptr), dqdt(nullptr), dsdt(nullptr), nmax(0), lgrad(nullptr),
-    prep(nullptr), aprep(nullptr), sret(nullptr), heat_on(0), fix_sph(nullptr)
+    prep(nullptr), aprep(nullptr), sret(nullptr), prepf(nullptr), aprepf(nullptr), heat_on(0),
+    fix_sph(nullptr)
 {
   restartinfo = 1;
   writedata = 1;
@@ -78,6 +87,7 @@ void PairTriboSPH::set_defaults()
   conduction_flag = 1;
   mech_flag = 1;
   heat_rule = HEAT_TOTAL;
+  precision = PRECISION_DOUBLE;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -204,6 +214,16 @@ void PairTriboSPH::settings(int narg, char **arg)
         heat_rule = HEAT_DISSIPATED;
       else
         error->all(FLERR, "Pair style tribo/sph heat must be 'total' or 'dissipated', got '{}'",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "precision") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style tribo/sph precision", error);
+      if (strcmp(arg[iarg + 1], "double") == 0)
+        precision = PRECISION_DOUBLE;
+      else if (strcmp(arg[iarg + 1], "mixed") == 0)
+        precision = PRECISION_MIXED;
+      else
+        error->all(FLERR, "Pair style tribo/sph precision must be 'double' or 'mixed', got '{}'",
                    arg[iarg + 1]);
       iarg += 2;
     } else
@@ -457,9 +477,43 @@ void PairTriboSPH::init_style()
   if (plastic_on() && !stress_flag)
     error->all(FLERR, "Pair style tribo/sph: a type is plastic, which needs the deviatoric "
                       "stress: use stress elastic (and mechanics yes)");
+  if (precision == PRECISION_MIXED) check_mixed_range(mmax);
   hand_materials();
 
   neighbor->add_request(this);
+}
+
+/* ----------------------------------------------------------------------
+   precision mixed: the pair terms' largest and smallest intermediate values must sit well
+   inside single precision's range (1.2e-38 to 3.4e38); the units of the scene decide that.
+   Checked per type at h(rho0) (adaptive h: from half of it to hmax times it) with the
+   heaviest atom: the kernel gradient's 1/h^5, m^2, and the pair force m^2 K/(rho0^2 h^4).
+------------------------------------------------------------------------- */
+
+void PairTriboSPH::check_mixed_range(const std::vector<double> &mmax)
+{
+  static constexpr double LO = 1.0e-34, HI = 1.0e34;    // 1e4 from the limits
+  for (int t = 1; t <= atom->ntypes; t++) {
+    if (!matflag[t] || mmax[t] <= 0.0) continue;
+    const double h0 = smoothing_length(mmax[t], rho0[t], eta);
+    const double hlo = (hmode == HADAPTIVE) ? 0.5 * h0 : h0, hhi = hcut[t];
+    const double m2 = mmax[t] * mmax[t];
+    const struct {
+      const char *what;
+      double lo, hi;
+    } terms[] = {{"the kernel gradient 1/h^5", std::pow(hhi, -5.0), std::pow(hlo, -5.0)},
+                 {"the mass product m^2", m2, m2},
+                 {"the pair force m^2 K/(rho0^2 h^4)",
+                  m2 * bulk[t] / (rho0[t] * rho0[t]) * std::pow(hhi, -4.0),
+                  m2 * bulk[t] / (rho0[t] * rho0[t]) * std::pow(hlo, -4.0)}};
+    for (const auto &term : terms)
+      if (!(term.lo > LO && term.hi < HI))
+        error->all(FLERR, "Pair style tribo/sph precision mixed: for type {} {} spans {:.3g} to "
+                          "{:.3g} in these units, beyond what single precision holds safely ({:.0e} "
+                          "to {:.0e}); use precision double, or units in which h is near 1 "
+                          "(units micro for micron-scale particles)",
+                   t, term.what, term.lo, term.hi, LO, HI);
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -514,6 +568,8 @@ void PairTriboSPH::free_scratch()
   memory->destroy(prep);
   memory->destroy(aprep);
   memory->destroy(sret);
+  memory->destroy(prepf);
+  memory->destroy(aprepf);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -523,11 +579,16 @@ void PairTriboSPH::grow_scratch()
   if (atom->nmax > nmax) {
     nmax = atom->nmax;
     free_scratch();
-    memory->create(prep, nmax, NPREP, "tribo/sph:prep");
   }
-  // a pair_style command between runs may switch stress or astress on
+  // a pair_style command between runs may switch stress, astress or the precision; the
+  // mixed pass keeps only its single-precision records
+  const bool mixed = precision == PRECISION_MIXED;
+  if (!mixed && !prep) memory->create(prep, nmax, NPREP, "tribo/sph:prep");
+  if (mixed && !prepf) memory->create(prepf, nmax, NPREPF, "tribo/sph:prepf");
   if (stress_flag && !lgrad) memory->create(lgrad, nmax, 9, "tribo/sph:lgrad");
-  if (astress > 0.0 && !aprep) memory->create(aprep, nmax, NAPREP, "tribo/sph:aprep");
+  if (astress > 0.0 && !mixed && !aprep) memory->create(aprep, nmax, NAPREP, "tribo/sph:aprep");
+  if (astress > 0.0 && mixed && !aprepf)
+    memory->create(aprepf, nmax, NAPREPF, "tribo/sph:aprepf");
   if (plastic_on() && !sret) memory->create(sret, nmax, 6, "tribo/sph:sret");
 }
 
@@ -547,11 +608,15 @@ template <int THERMAL, int PLASTIC> void PairTriboSPH::prepare_atoms(int nall)
   const double *epsp = PLASTIC ? fix_sph->plastic_strain() : nullptr;
   const double *rate = PLASTIC ? fix_sph->plastic_strain_rate() : nullptr;
   const double dt = update->dt;
+  // the mixed pass: the record is built in double here, then stored in single precision
+  const bool mixed = precision == PRECISION_MIXED;
+  double local[NPREP] = {}, alocal[NAPREP] = {};
 
   for (int i = 0; i < nall; i++) {
     const int itype = type[i];
-    double *pi = prep[i];
     if (!matflag[itype]) continue;
+    double *pi = mixed ? local : prep[i];
+    double *ari = (astress > 0.0) ? (mixed ? alocal : aprep[i]) : nullptr;
     const auto &tm = model[itype];
     const double rhoi = rho[i];
     const double mi = atom_mass(atom, i);
@@ -587,13 +652,40 @@ template <int THERMAL, int PLASTIC> void PairTriboSPH::prepare_atoms(int nall)
     pi[PRHO] = rhoi;
     pi[PVOL] = mi / rhoi;
     if (astress > 0.0) {
-      artificial_stress(pi + PA0, astress, aprep[i] + AR0);
-      aprep[i][ADP] = std::cbrt(mi / rho0[itype]);
+      artificial_stress(pi + PA0, astress, ari + AR0);
+      ari[ADP] = std::cbrt(mi / rho0[itype]);
     }
     if (heat_on) {
       pi[PT] = temp[i];
       pi[PK] = kappa[i];
     }
+    if (mixed) store_single(i, pi, ari);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   atom i's record for the mixed pass, from its double one (and artificial stress ar)
+------------------------------------------------------------------------- */
+
+void PairTriboSPH::store_single(int i, const double *pi, const double *ar)
+{
+  float *pf = prepf[i];
+  for (int k = 0; k < 6; k++) pf[FA0 + k] = static_cast<float>(pi[PA0 + k]);
+  pf[FC] = static_cast<float>(pi[PC]);
+  pf[FM] = static_cast<float>(pi[PM]);
+  pf[FRHO] = static_cast<float>(pi[PRHO]);
+  pf[FH] = static_cast<float>(pi[PH]);
+  pf[FK] = heat_on ? static_cast<float>(pi[PK]) : 0.0f;
+  // T = hi + lo to about 2^-48 of T: a difference of two close T keeps its digits
+  const double t = heat_on ? pi[PT] : 0.0;
+  pf[FTHI] = static_cast<float>(t);
+  pf[FTLO] = static_cast<float>(t - static_cast<double>(pf[FTHI]));
+  for (int k = 0; k < 3; k++) pf[FVX + k] = static_cast<float>(atom->v[i][k]);
+  if (ar) {
+    float *af = aprepf[i];
+    for (int k = 0; k < 6; k++) af[FAR0 + k] = static_cast<float>(ar[AR0 + k]);
+    af[FADP] = static_cast<float>(ar[ADP]);
+    af[FADP + 1] = 0.0f;
   }
 }
 
@@ -685,8 +777,9 @@ void PairTriboSPH::finish_rates()
 }
 
 /* ----------------------------------------------------------------------
-   the switched-off physics costs nothing: one instantiation per combination (bit 4: evflag,
-   3: stress, 2: heat, 1: newton, 0: artificial stress), chosen by TriboSPH::dispatch
+   the switched-off physics costs nothing: one instantiation per combination (bit 6: mixed
+   precision, 5: heat dissipated, 4: evflag, 3: stress, 2: heat, 1: newton, 0: artificial
+   stress), chosen by TriboSPH::dispatch
 ------------------------------------------------------------------------- */
 
 void PairTriboSPH::eval_range(int ifrom, int ito, const Accum &acc)
@@ -695,19 +788,21 @@ void PairTriboSPH::eval_range(int ifrom, int ito, const Accum &acc)
     // conduction alone (mechanics no): no stress, no artificial stress, no forces to tally
     if (!heat_on) return;
     const int key = (heat_rule == HEAT_DISSIPATED ? 2 : 0) | (force->newton_pair ? 1 : 0);
-    TriboSPH::dispatch<4>(key, [&](auto k) {
+    TriboSPH::dispatch<8>(key | (precision == PRECISION_MIXED ? 4 : 0), [&](auto k) {
       constexpr int K = decltype(k)::value;
-      eval<0, 0, 1, K & 1, 0, 0, (K >> 1) & 1>(ifrom, ito, acc);
+      using R = std::conditional_t<(K >> 2) & 1, float, double>;
+      eval<R, 0, 0, 1, K & 1, 0, 0, (K >> 1) & 1>(ifrom, ito, acc);
     });
     return;
   }
-  const int key = (heat_rule == HEAT_DISSIPATED ? 32 : 0) | (evflag ? 16 : 0) |
-      (stress_flag ? 8 : 0) | (heat_on ? 4 : 0) | (force->newton_pair ? 2 : 0) |
-      (astress > 0.0 ? 1 : 0);
-  TriboSPH::dispatch<64>(key, [&](auto k) {
+  const int key = (precision == PRECISION_MIXED ? 64 : 0) | (heat_rule == HEAT_DISSIPATED ? 32 : 0) |
+      (evflag ? 16 : 0) | (stress_flag ? 8 : 0) | (heat_on ? 4 : 0) |
+      (force->newton_pair ? 2 : 0) | (astress > 0.0 ? 1 : 0);
+  TriboSPH::dispatch<128>(key, [&](auto k) {
     constexpr int K = decltype(k)::value;
-    eval<(K >> 4) & 1, (K >> 3) & 1, (K >> 2) & 1, (K >> 1) & 1, K & 1, 1, (K >> 5) & 1>(ifrom, ito,
-                                                                                    acc);
+    using R = std::conditional_t<(K >> 6) & 1, float, double>;
+    eval<R, (K >> 4) & 1, (K >> 3) & 1, (K >> 2) & 1, (K >> 1) & 1, K & 1, 1, (K >> 5) & 1>(
+        ifrom, ito, acc);
   });
 }
 
@@ -718,11 +813,15 @@ void PairTriboSPH::eval_range(int ifrom, int ito, const Accum &acc)
    writes contiguous columns and runs on SIMD lanes without scatters:
      1. the neighbours inside the kernel support, compacted with their separation and h_ij
         (tribo_sph_neigh.h), so that the list's skin costs nothing below;
-     2. the pair terms (on SIMD lanes with TRIBO_SPH_SIMD): i's sums as reductions, j's
-        values gathered, what each pair gives j into the pair scratch (pair_terms);
+     2. the pair terms (on SIMD lanes with TRIBO_SPH_SIMD, or TRIBO_SPH_SIMD_MIXED in the
+        mixed pass): i's sums as reductions, j's values gathered, what each pair gives j into
+        the pair scratch (pair_terms); the columns are padded to the lanes with pairs that
+        give exact zeros, so that no pair runs in a scalar remainder (mixed pass);
      3. those values added to the j atoms, and the virial, in a scalar sweep (scatter).
    A scatter of 14 sums per pair from the SIMD lanes cost more than this scalar sweep on
-   AMD EPYC (doc/performance.md).
+   AMD EPYC (doc/performance.md).  The mixed pass (precision mixed) runs sweep 2 in single
+   precision on twice the lanes; positions, their differences and every per-atom sum stay in
+   double.
 ------------------------------------------------------------------------- */
 
 namespace {
@@ -732,96 +831,149 @@ template <class T> inline T *rows(T **a)
   return a ? a[0] : nullptr;
 }
 
-// The columns of the pair scratch, one value per compacted neighbour: sweep 1 writes the
-// first five, sweep 2 the others, sweep 3 reads them.  A term that gives j a new value adds
-// its column here.
-enum { CDX = 0, CDY, CDZ, CRSQ, CH, CFX, CFY, CFZ, CDRHO, CDE, CVX, CVY, CVZ, CGX, CGY, CGZ, CDQ, NCOL };
+// The columns of the pair scratch, one value per compacted neighbour, in the pass's real
+// type R: sweep 1 writes the inputs (separation, r^2, h_ij), sweep 2 the outputs, sweep 3
+// reads them.  A term that gives j a new value adds its output column here.
+enum { CDX = 0, CDY, CDZ, CRSQ, CH, NIN };
+enum { CFX = 0, CFY, CFZ, CDRHO, CDE, CVX, CVY, CVZ, CGX, CGY, CGZ, CDQ, NOUT };
 
-struct Scratch {
+template <class R> struct Scratch {
   int *js;
-  double *col[NCOL];
+  R *in[NIN];
+  R *out[NOUT];
+};
+
+// where sweep 2 finds atom j: the double pass reads the prep record and atom->v; the mixed
+// pass its single-precision record (one cache line), in which T is split into a high and a
+// low part so that T_i - T_j keeps the digits that cancel
+template <class R> struct AtomData;
+
+template <> struct AtomData<double> {
+  const double *pr, *v, *ap;
+  double a(int j, int c) const { return pr[NPREP * j + PA0 + c]; }
+  double c(int j) const { return pr[NPREP * j + PC]; }
+  double m(int j) const { return pr[NPREP * j + PM]; }
+  double rho(int j) const { return pr[NPREP * j + PRHO]; }
+  double vol(int j) const { return pr[NPREP * j + PVOL]; }
+  double k(int j) const { return pr[NPREP * j + PK]; }
+  double t(int j) const { return pr[NPREP * j + PT]; }
+  double tlo(int) const { return 0.0; }
+  double v3(int j, int c) const { return v[3 * j + c]; }
+  double r(int j, int c) const { return ap[NAPREP * j + AR0 + c]; }
+  double dp(int j) const { return ap[NAPREP * j + ADP]; }
+};
+
+template <> struct AtomData<float> {
+  const float *pr, *ap;
+  float a(int j, int c) const { return pr[NPREPF * j + FA0 + c]; }
+  float c(int j) const { return pr[NPREPF * j + FC]; }
+  float m(int j) const { return pr[NPREPF * j + FM]; }
+  float rho(int j) const { return pr[NPREPF * j + FRHO]; }
+  float vol(int j) const { return m(j) / rho(j); }
+  float k(int j) const { return pr[NPREPF * j + FK]; }
+  float t(int j) const { return pr[NPREPF * j + FTHI]; }
+  float tlo(int j) const { return pr[NPREPF * j + FTLO]; }
+  float v3(int j, int c) const { return pr[NPREPF * j + FVX + c]; }
+  float r(int j, int c) const { return ap[NAPREPF * j + FAR0 + c]; }
+  float dp(int j) const { return ap[NAPREPF * j + FADP]; }
 };
 
 // what sweep 2 reads of atom i, loaded once per atom
-struct AtomI {
-  double vx, vy, vz, c, m, rho, vol, k, t, a[6], r[6], dp;
+template <class R> struct AtomI {
+  R vx, vy, vz, c, m, rho, vol, k, t, tlo, a[6], r[6], dp;
 };
+
+template <class R, int HEAT, int ASTRESS> AtomI<R> load_atom(const AtomData<R> &d, int i)
+{
+  AtomI<R> ai = {d.v3(i, 0), d.v3(i, 1), d.v3(i, 2), d.c(i), d.m(i), d.rho(i), d.vol(i),
+                 HEAT ? d.k(i) : R(0), HEAT ? d.t(i) : R(0), HEAT ? d.tlo(i) : R(0),
+                 {}, {}, ASTRESS ? d.dp(i) : R(0)};
+  for (int k = 0; k < 6; k++) {
+    ai.a[k] = d.a(i, k);
+    ai.r[k] = ASTRESS ? d.r(i, k) : R(0);
+  }
+  return ai;
+}
 
 // what atom i gathers in sweep 2
 struct SumsI {
   double f[3], drho, de, l[9], dq;
 };
 
-// per-atom and per-type data that the sweeps read
-struct PassData {
-  const double *x, *v, *pr, *ap;
-  double va, vb, eps;
+// the settings sweep 2 reads
+template <class R> struct Settings {
+  R va, vb, eps;
 };
 
-// sweep 2: the pair terms of atom i with its n compacted neighbours
-template <int STRESS, int HEAT, int ASTRESS, int MECH, int DISS>
-inline void pair_terms(const PassData &d, const AtomI &ai, int n, const Scratch &sc, SumsI &out)
+// sweep 2: the pair terms of atom i with its n compacted neighbours, in the real type R
+// (double, or float in the mixed pass, whose lanes hold twice as many pairs).  i's sums are
+// reduced in double in both: i then gets exactly the sum of the values that j gets with the
+// opposite sign, so momentum and the energy budget close to double round-off (lane sums in
+// float were 7 % faster on AVX-512 and broke both at 1e-7, doc/performance.md)
+template <class R, int STRESS, int HEAT, int ASTRESS, int MECH, int DISS>
+inline void pair_terms(const AtomData<R> &data, const Settings<R> &set, const AtomI<R> &ai, int n,
+                       const Scratch<R> &sc, SumsI &out)
 {
+  // a copy: pointers that the column stores might alias would be reloaded per pair, and the
+  // gathers would take a vector of addresses instead of 32-bit indices
+  const AtomData<R> d = data;
   const int *const js = sc.js;
-  const double *const cdx = sc.col[CDX], *const cdy = sc.col[CDY], *const cdz = sc.col[CDZ],
-               *const crsq = sc.col[CRSQ], *const ch = sc.col[CH];
-  double *const cfx = sc.col[CFX], *const cfy = sc.col[CFY], *const cfz = sc.col[CFZ],
-         *const cdrho = sc.col[CDRHO], *const cde = sc.col[CDE], *const cvx = sc.col[CVX],
-         *const cvy = sc.col[CVY], *const cvz = sc.col[CVZ], *const cgx = sc.col[CGX],
-         *const cgy = sc.col[CGY], *const cgz = sc.col[CGZ], *const cdq = sc.col[CDQ];
-  const double *const v = d.v, *const pr = d.pr, *const ap = d.ap;
-  const double vxi = ai.vx, vyi = ai.vy, vzi = ai.vz, ci = ai.c, mi = ai.m, rhoi = ai.rho,
-               voli = ai.vol, ki = ai.k, ti = ai.t;
-  const double a0i = ai.a[0], a1i = ai.a[1], a2i = ai.a[2], a3i = ai.a[3], a4i = ai.a[4],
-               a5i = ai.a[5];
-  const double r0i = ai.r[0], r1i = ai.r[1], r2i = ai.r[2], r3i = ai.r[3], r4i = ai.r[4],
-               r5i = ai.r[5], dpi = ai.dp;
-  const double va = d.va, vb = d.vb, ve = d.eps;
+  const R *const cdx = sc.in[CDX], *const cdy = sc.in[CDY], *const cdz = sc.in[CDZ],
+          *const crsq = sc.in[CRSQ], *const ch = sc.in[CH];
+  R *const cfx = sc.out[CFX], *const cfy = sc.out[CFY], *const cfz = sc.out[CFZ],
+    *const cdrho = sc.out[CDRHO], *const cde = sc.out[CDE], *const cvx = sc.out[CVX],
+    *const cvy = sc.out[CVY], *const cvz = sc.out[CVZ], *const cgx = sc.out[CGX],
+    *const cgy = sc.out[CGY], *const cgz = sc.out[CGZ], *const cdq = sc.out[CDQ];
+  const R vxi = ai.vx, vyi = ai.vy, vzi = ai.vz, ci = ai.c, mi = ai.m, rhoi = ai.rho,
+          voli = ai.vol, ki = ai.k, ti = ai.t, tloi = ai.tlo;
+  const R a0i = ai.a[0], a1i = ai.a[1], a2i = ai.a[2], a3i = ai.a[3], a4i = ai.a[4],
+          a5i = ai.a[5];
+  const R r0i = ai.r[0], r1i = ai.r[1], r2i = ai.r[2], r3i = ai.r[3], r4i = ai.r[4],
+          r5i = ai.r[5], dpi = ai.dp;
+  const R va = set.va, vb = set.vb, ve = set.eps;
+  constexpr R HALF = R(0.5);
 
   double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, dei = 0.0, dqi = 0.0;
   // L_i as scalars: SIMD reductions over arrays do not vectorise here
   double l0 = 0.0, l1 = 0.0, l2 = 0.0, l3 = 0.0, l4 = 0.0, l5 = 0.0, l6 = 0.0, l7 = 0.0,
          l8 = 0.0;
-#pragma omp simd if(simd : TRIBO_SPH_SIMD) \
+#pragma omp simd if(simd : (sizeof(R) == sizeof(double)) ? TRIBO_SPH_SIMD : TRIBO_SPH_SIMD_MIXED) \
     reduction(+ : fxi, fyi, fzi, drhoi, dei, dqi, l0, l1, l2, l3, l4, l5, l6, l7, l8)
   for (int k = 0; k < n; k++) {
     // scalars only: a local array in the body would become a per-lane array in memory;
-    // int offsets, which gathers take (they overflow only past 1.6e8 atoms per rank)
+    // int offsets, which gathers take (they overflow only past 1.3e8 atoms per rank)
     const int j = js[k];
-    const int jp = NPREP * j;
-    const double dx = cdx[k], dy = cdy[k], dz = cdz[k], rsq = crsq[k], hij = ch[k];
-    const double fk = kernel_f_inv(rsq, 1.0 / hij);    // grad_i W_ij = fk * dx
-    const double mj = pr[jp + PM], rhoj = pr[jp + PRHO];
-    double dej = 0.0, dqj = 0.0;
+    const R dx = cdx[k], dy = cdy[k], dz = cdz[k], rsq = crsq[k], hij = ch[k];
+    const R fk = kernel_f_inv(rsq, R(1) / hij);    // grad_i W_ij = fk * dx
+    const R mj = d.m(j), rhoj = d.rho(j);
+    R dej = R(0), dqj = R(0);
     if (MECH) {
-      const double dvx = vxi - v[3 * j], dvy = vyi - v[3 * j + 1], dvz = vzi - v[3 * j + 2];
-      const double vdotr = dvx * dx + dvy * dy + dvz * dz;
-      const double piij = monaghan_pi(vdotr, rsq, hij, 0.5 * (ci + pr[jp + PC]),
-                                      0.5 * (rhoi + rhoj), va, vb, ve);
+      const R dvx = vxi - d.v3(j, 0), dvy = vyi - d.v3(j, 1), dvz = vzi - d.v3(j, 2);
+      const R vdotr = dvx * dx + dvy * dy + dvz * dz;
+      const R piij =
+          monaghan_pi(vdotr, rsq, hij, HALF * (ci + d.c(j)), HALF * (rhoi + rhoj), va, vb, ve);
 
       // T_ij . grad_i W with T_ij = A_i + A_j - Pi_ij I
-      double sxx = a0i + pr[jp + PA0] - piij, syy = a1i + pr[jp + PA0 + 1] - piij,
-             szz = a2i + pr[jp + PA0 + 2] - piij, sxy = a3i + pr[jp + PA0 + 3],
-             sxz = a4i + pr[jp + PA0 + 4], syz = a5i + pr[jp + PA0 + 5];
+      R sxx = a0i + d.a(j, 0) - piij, syy = a1i + d.a(j, 1) - piij, szz = a2i + d.a(j, 2) - piij,
+        sxy = a3i + d.a(j, 3), sxz = a4i + d.a(j, 4), syz = a5i + d.a(j, 5);
       if (ASTRESS) {
         // (R_i + R_j) f^4, f = W(r) / W(mean spacing): strongest between close pairs
-        const int ja = NAPREP * j;
-        const double dp = 0.5 * (dpi + ap[ja + ADP]);
-        const double fw = kernel_w_rsq(rsq, hij) / kernel_w_rsq(dp * dp, hij);
-        const double f4 = (fw * fw) * (fw * fw);
-        sxx += f4 * (r0i + ap[ja + AR0]);
-        syy += f4 * (r1i + ap[ja + AR0 + 1]);
-        szz += f4 * (r2i + ap[ja + AR0 + 2]);
-        sxy += f4 * (r3i + ap[ja + AR0 + 3]);
-        sxz += f4 * (r4i + ap[ja + AR0 + 4]);
-        syz += f4 * (r5i + ap[ja + AR0 + 5]);
+        const R dp = HALF * (dpi + d.dp(j));
+        const R fw = kernel_w_rsq(rsq, hij) / kernel_w_rsq(dp * dp, hij);
+        const R f4 = (fw * fw) * (fw * fw);
+        sxx += f4 * (r0i + d.r(j, 0));
+        syy += f4 * (r1i + d.r(j, 1));
+        szz += f4 * (r2i + d.r(j, 2));
+        sxy += f4 * (r3i + d.r(j, 3));
+        sxz += f4 * (r4i + d.r(j, 4));
+        syz += f4 * (r5i + d.r(j, 5));
       }
-      const double tgx = fk * (sxx * dx + sxy * dy + sxz * dz);
-      const double tgy = fk * (sxy * dx + syy * dy + syz * dz);
-      const double tgz = fk * (sxz * dx + syz * dy + szz * dz);
+      const R tgx = fk * (sxx * dx + sxy * dy + sxz * dz);
+      const R tgy = fk * (sxy * dx + syy * dy + syz * dz);
+      const R tgz = fk * (sxz * dx + syz * dy + szz * dz);
 
-      const double mm = mi * mj;
-      const double fx = mm * tgx, fy = mm * tgy, fz = mm * tgz;
+      const R mm = mi * mj;
+      const R fx = mm * tgx, fy = mm * tgy, fz = mm * tgz;
       fxi += fx;
       fyi += fy;
       fzi += fz;
@@ -829,24 +981,24 @@ inline void pair_terms(const PassData &d, const AtomI &ai, int n, const Scratch 
       cfy[k] = fy;
       cfz[k] = fz;
 
-      const double frho = fk * vdotr;
-      const double work = -0.5 * (dvx * tgx + dvy * tgy + dvz * tgz);
+      const R frho = fk * vdotr;
+      const R work = -HALF * (dvx * tgx + dvy * tgy + dvz * tgz);
       drhoi += mj * frho;
       dei += mj * work;
       dej = mi * work;
       cdrho[k] = mi * frho;
       if (DISS) {
         // the viscosity's part of the work, the dissipated one
-        const double wv = 0.5 * piij * frho;
+        const R wv = HALF * piij * frho;
         dqi += mj * wv;
         dqj = mi * wv;
       }
 
       // L_i -= V_j (v_i - v_j) (x) grad_i W (and sweep 3 the same with V_i for j)
       if (STRESS) {
-        const double gx = fk * dx, gy = fk * dy, gz = fk * dz;
-        const double volj = pr[jp + PVOL];
-        const double wx = volj * dvx, wy = volj * dvy, wz = volj * dvz;
+        const R gx = fk * dx, gy = fk * dy, gz = fk * dz;
+        const R volj = d.vol(j);
+        const R wx = volj * dvx, wy = volj * dvy, wz = volj * dvz;
         l0 -= wx * gx;
         l1 -= wx * gy;
         l2 -= wx * gz;
@@ -865,8 +1017,10 @@ inline void pair_terms(const PassData &d, const AtomI &ai, int n, const Scratch 
       }
     }
     if (HEAT) {
-      const double q = conduction_rate(pair_conductivity(ki, pr[jp + PK]), ti - pr[jp + PT], fk,
-                                       rsq, hij, rhoi, rhoj, ve);
+      // (T_i - T_j): the high parts cancel exactly between close temperatures, the low parts
+      // (zero in the double pass) carry the digits that single precision would lose
+      const R dt = (ti - d.t(j)) + (tloi - d.tlo(j));
+      const R q = conduction_rate(pair_conductivity(ki, d.k(j)), dt, fk, rsq, hij, rhoi, rhoj, ve);
       dei += mj * q;
       dej -= mi * q;
       if (DISS) {
@@ -880,17 +1034,17 @@ inline void pair_terms(const PassData &d, const AtomI &ai, int n, const Scratch 
   out = {{fxi, fyi, fzi}, drhoi, dei, {l0, l1, l2, l3, l4, l5, l6, l7, l8}, dqi};
 }
 
-// sweep 3, the part for the j atoms: what each pair gave j, added to j's sums
-template <int STRESS, int NEWTON, int MECH, int DISS>
-inline void scatter(int n, int nlocal, const Scratch &sc, double *f, double *const *sum)
+// sweep 3, the part for the j atoms: what each pair gave j, added to j's sums in double
+template <class R, int STRESS, int NEWTON, int MECH, int DISS>
+inline void scatter(int n, int nlocal, const Scratch<R> &sc, double *f, double *const *sum)
 {
   double *const drho = sum[PairTriboSPH::SUM_DRHO], *const dedt = sum[PairTriboSPH::SUM_DEDT],
                 *const lgrad = sum[PairTriboSPH::SUM_L], *const dq = sum[PairTriboSPH::SUM_DQ];
   const int *const js = sc.js;
-  const double *const cfx = sc.col[CFX], *const cfy = sc.col[CFY], *const cfz = sc.col[CFZ],
-               *const cdrho = sc.col[CDRHO], *const cde = sc.col[CDE], *const cvx = sc.col[CVX],
-               *const cvy = sc.col[CVY], *const cvz = sc.col[CVZ], *const cgx = sc.col[CGX],
-               *const cgy = sc.col[CGY], *const cgz = sc.col[CGZ], *const cdq = sc.col[CDQ];
+  const R *const cfx = sc.out[CFX], *const cfy = sc.out[CFY], *const cfz = sc.out[CFZ],
+          *const cdrho = sc.out[CDRHO], *const cde = sc.out[CDE], *const cvx = sc.out[CVX],
+          *const cvy = sc.out[CVY], *const cvz = sc.out[CVZ], *const cgx = sc.out[CGX],
+          *const cgy = sc.out[CGY], *const cgz = sc.out[CGZ], *const cdq = sc.out[CDQ];
   for (int k = 0; k < n; k++) {
     const int j = js[k];
     if (!(NEWTON || j < nlocal)) continue;
@@ -919,12 +1073,47 @@ inline void scatter(int n, int nlocal, const Scratch &sc, double *f, double *con
   }
 }
 
+// entries n .. (n rounded up to the lanes of R) of the columns: pairs of atom i with itself
+// at q^2 = 7/2 exactly, where the kernel gradient is exactly zero, so that every term is an
+// exact zero; returns the padded count (sweep 3 still reads the first n)
+template <class R> int pad_lanes(int n, int i, const Scratch<R> &sc)
+{
+  constexpr int lanes = simd_lanes<R>();
+  const int npad = (n + lanes - 1) / lanes * lanes;
+  for (int k = n; k < npad; k++) {
+    sc.js[k] = i;
+    sc.in[CDX][k] = sc.in[CDY][k] = sc.in[CDZ][k] = R(0);
+    sc.in[CRSQ][k] = R(3.5);
+    sc.in[CH][k] = R(1);
+  }
+  return npad;
+}
+
+AtomData<double> atom_data(const double *pr, const double *v, const double *ap, const float *,
+                           const float *, double)
+{
+  return {pr, v, ap};
+}
+
+AtomData<float> atom_data(const double *, const double *, const double *, const float *prf,
+                          const float *apf, float)
+{
+  return {prf, apf};
+}
+
 }    // namespace
 
-template <int EVFLAG, int STRESS, int HEAT, int NEWTON, int ASTRESS, int MECH, int DISS>
+template <class R, int EVFLAG, int STRESS, int HEAT, int NEWTON, int ASTRESS, int MECH, int DISS>
 void PairTriboSPH::eval(int ifrom, int ito, const Accum &acc)
 {
-  const PassData d = {rows(atom->x), rows(atom->v), rows(prep), rows(aprep), visc_a, visc_b, eps};
+  const AtomData<R> d =
+      atom_data(rows(prep), rows(atom->v), rows(aprep), rows(prepf), rows(aprepf), R(0));
+  const Settings<R> set = {R(visc_a), R(visc_b), R(eps)};
+  const double *const x = rows(atom->x);
+  // sweep 1 reads h from the record the pass reads
+  const R *const hh = (sizeof(R) == sizeof(double)) ? (const R *) (rows(prep) + PH)
+                                                    : (const R *) (rows(prepf) + FH);
+  const int hstride = (sizeof(R) == sizeof(double)) ? int(NPREP) : int(NPREPF);
   double *const f = rows(acc.f);
   const int nlocal = atom->nlocal;
   const double kcutsq = kcut * kcut;
@@ -935,30 +1124,25 @@ void PairTriboSPH::eval(int ifrom, int ito, const Accum &acc)
   // the pair scratch of this call (a thread's own in the OPENMP variant), a column per value
   int cap = 1;
   for (int ii = ifrom; ii < ito; ii++) cap = MAX(cap, numneigh[ilist[ii]]);
+  cap += simd_lanes<R>() - 1;    // room for the padding
   std::vector<int> jidx(cap);
-  std::vector<double> scratch((size_t) NCOL * cap);
-  Scratch sc;
+  std::vector<R> columns((size_t) (NIN + NOUT) * cap);
+  Scratch<R> sc;
   sc.js = jidx.data();
-  for (int c = 0; c < NCOL; c++) sc.col[c] = scratch.data() + (size_t) c * cap;
-  const Compacted cols = {sc.js, sc.col[CDX], sc.col[CDY], sc.col[CDZ], sc.col[CRSQ], sc.col[CH]};
+  for (int c = 0; c < NIN; c++) sc.in[c] = columns.data() + (size_t) c * cap;
+  for (int c = 0; c < NOUT; c++) sc.out[c] = columns.data() + (size_t) (NIN + c) * cap;
+  const Compacted<R> cols = {sc.js, sc.in[CDX], sc.in[CDY], sc.in[CDZ], sc.in[CRSQ], sc.in[CH]};
 
   for (int ii = ifrom; ii < ito; ii++) {
     const int i = ilist[ii];
-    const double *pi = d.pr + (bigint) NPREP * i;
-    const double *ari = ASTRESS ? d.ap + (bigint) NAPREP * i : nullptr;
-    AtomI ai = {d.v[3 * i], d.v[3 * i + 1], d.v[3 * i + 2], pi[PC], pi[PM], pi[PRHO], pi[PVOL],
-                HEAT ? pi[PK] : 0.0, HEAT ? pi[PT] : 0.0, {}, {}, ASTRESS ? ari[ADP] : 0.0};
-    for (int k = 0; k < 6; k++) {
-      ai.a[k] = pi[PA0 + k];
-      ai.r[k] = ASTRESS ? ari[AR0 + k] : 0.0;
-    }
-
-    const int n = compact_neighbours(firstneigh[i], numneigh[i], NEIGHMASK, d.x, d.pr + PH, NPREP,
-                                     d.x[3 * i], d.x[3 * i + 1], d.x[3 * i + 2], pi[PH], kcutsq,
-                                     cols);
+    const AtomI<R> ai = load_atom<R, HEAT, ASTRESS>(d, i);
+    const int n = compact_neighbours(firstneigh[i], numneigh[i], NEIGHMASK, x, hh, hstride,
+                                     x[3 * i], x[3 * i + 1], x[3 * i + 2], hh[(bigint) hstride * i],
+                                     kcutsq, cols);
     SumsI si;
-    pair_terms<STRESS, HEAT, ASTRESS, MECH, DISS>(d, ai, n, sc, si);
-    scatter<STRESS, NEWTON, MECH, DISS>(n, nlocal, sc, f, acc.sum);
+    const int npad = std::is_same<R, float>::value ? pad_lanes(n, i, sc) : n;
+    pair_terms<R, STRESS, HEAT, ASTRESS, MECH, DISS>(d, set, ai, npad, sc, si);
+    scatter<R, STRESS, NEWTON, MECH, DISS>(n, nlocal, sc, f, acc.sum);
 
     // sweep 3, the part for atom i: its sums, and the virial of its pairs
     for (int k = 0; k < 3; k++) f[3 * i + k] += si.f[k];
@@ -970,8 +1154,8 @@ void PairTriboSPH::eval(int ifrom, int ito, const Accum &acc)
     if (EVFLAG && MECH) {
       double vir[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
       for (int k = 0; k < n; k++) {
-        const double dx = sc.col[CDX][k], dy = sc.col[CDY][k], dz = sc.col[CDZ][k];
-        const double fx = sc.col[CFX][k], fy = sc.col[CFY][k], fz = sc.col[CFZ][k];
+        const double dx = sc.in[CDX][k], dy = sc.in[CDY][k], dz = sc.in[CDZ][k];
+        const double fx = sc.out[CFX][k], fy = sc.out[CFY][k], fz = sc.out[CFZ][k];
         const double vp[6] = {dx * fx, dy * fy, dz * fz, dx * fy, dx * fz, dy * fz};
         const double w = tally_virial(i, sc.js[k], nlocal, NEWTON, vp, acc);
         for (int c = 0; c < 6; c++) vir[c] += w * vp[c];
@@ -1080,7 +1264,9 @@ void PairTriboSPH::write_restart_settings(FILE *fp)
   fwrite(&astress, sizeof(double), 1, fp);
   fwrite(&mech_flag, sizeof(int), 1, fp);
   fwrite(&boxmax_seen, sizeof(double), 1, fp);
-  fwrite(&heat_rule, sizeof(int), 1, fp);
+  // the precision rides in the heat rule's word (older files: 0, double)
+  const int rule_word = heat_rule + RESTART_PRECISION * precision;
+  fwrite(&rule_word, sizeof(int), 1, fp);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1103,8 +1289,14 @@ void PairTriboSPH::read_restart_settings(FILE *fp)
     const bool boxmax = kcut < 0.0;
     kcut = restart_models ? -kcut - RESTART_MODELS : std::fabs(kcut);
     if (boxmax) utils::sfread(FLERR, &boxmax_seen, sizeof(double), 1, fp, nullptr, error);
-    if (restart_models) utils::sfread(FLERR, &heat_rule, sizeof(int), 1, fp, nullptr, error);
+    if (restart_models) {
+      int rule_word = 0;
+      utils::sfread(FLERR, &rule_word, sizeof(int), 1, fp, nullptr, error);
+      heat_rule = rule_word % RESTART_PRECISION;
+      precision = rule_word / RESTART_PRECISION;
+    }
   }
+  MPI_Bcast(&precision, 1, MPI_INT, 0, world);
   MPI_Bcast(&restart_models, 1, MPI_INT, 0, world);
   MPI_Bcast(&heat_rule, 1, MPI_INT, 0, world);
   MPI_Bcast(&boxmax_seen, 1, MPI_DOUBLE, 0, world);
@@ -1170,8 +1362,11 @@ void *PairTriboSPH::extract(const char *name, int &dim)
 double PairTriboSPH::memory_usage()
 {
   double bytes = Pair::memory_usage();
-  bytes += (double) nmax * NPREP * sizeof(double);
+  if (prep) bytes += (double) nmax * NPREP * sizeof(double);
   if (aprep) bytes += (double) nmax * NAPREP * sizeof(double);
+  if (prepf) bytes += (double) nmax * NPREPF * sizeof(float);
+  if (aprepf) bytes += (double) nmax * NAPREPF * sizeof(float);
+  if (sret) bytes += (double) nmax * 6 * sizeof(double);
   if (stress_flag) bytes += (double) nmax * 9 * sizeof(double);
   return bytes;
 }

@@ -60,6 +60,7 @@ class PairTriboSPH : public Pair, public TriboSPH::HubClient {
 
   enum { HFIXED, HADAPTIVE };
   enum { HEAT_TOTAL, HEAT_DISSIPATED };
+  enum { PRECISION_DOUBLE, PRECISION_MIXED };
 
  protected:
   // pair-style settings
@@ -76,6 +77,7 @@ class PairTriboSPH : public Pair, public TriboSPH::HubClient {
   int conduction_flag;          // conduction wanted (active only with fix tribo/heat)
   int mech_flag;                // forces, density and energy rates (off: conduction alone)
   int heat_rule;                // what T rises with: all of du/dt, or its dissipated part
+  int precision;                // the pair terms in double, or in single (mixed)
 
   // per-type material: reference density, bulk and shear modulus
   double *rho0, *bulk, *shear;
@@ -97,6 +99,8 @@ class PairTriboSPH : public Pair, public TriboSPH::HubClient {
   double **prep;    // per atom: A = sigma/rho^2 (6), h, c, mass, kappa, T, rho, volume
   double **aprep;    // per atom, with astress: artificial stress R (6), mean particle spacing
   double **sret;     // per atom, with plasticity: the deviatoric stress returned to yield (6)
+  // the mixed pass's records instead of prep and aprep: single precision, with v and T split
+  float **prepf, **aprepf;
 
   int heat_on;    // conduction active in this pass
 
@@ -124,8 +128,10 @@ class PairTriboSPH : public Pair, public TriboSPH::HubClient {
   void start_pass();
   void finish_rates();
   void eval_range(int, int, const Accum &);
-  template <int EVFLAG, int STRESS, int HEAT, int NEWTON, int ASTRESS, int MECH, int DISS>
+  template <class R, int EVFLAG, int STRESS, int HEAT, int NEWTON, int ASTRESS, int MECH, int DISS>
   void eval(int, int, const Accum &);
+  void check_mixed_range(const std::vector<double> &mmax);
+  void store_single(int i, const double *pi, const double *ar);
   double tally_virial(int, int, int, int, const double *, const Accum &);
 };
 

@@ -6,9 +6,12 @@
 // The kernel of Le Van Sang et al. (paper below eq. 3): a normalised, 4th-order Gaussian-type
 // kernel in 3-D,  W(r,h) = (5/2 - q^2) exp(-q^2) / (pi^{3/2} h^3),  q = r/h.
 // Stateless and inline so that tests can check it alone and the pair loop pays no call.
-// With AVX-512 the pair loop runs on SIMD lanes (TRIBO_SPH_SIMD) and the kernel's
-// exponential is exp_neg below, which vectorises; elsewhere the loop is scalar, where the
-// C library's exp is faster (measured: doc/performance.md).
+// The pair-loop forms are templates on the real type: double for the double pass, float for
+// the mixed pass (pair_style tribo/sph precision mixed).  With AVX-512 the double pass runs
+// on SIMD lanes (TRIBO_SPH_SIMD) and the kernel's exponential is exp_neg below, which
+// vectorises; elsewhere the double loop is scalar, where the C library's exp is faster
+// (measured: doc/performance.md).  The mixed pass runs on SIMD lanes with AVX2 or AVX-512
+// (TRIBO_SPH_SIMD_MIXED) and always uses the single-precision exp_neg.
 
 #ifndef LMP_TRIBO_SPH_KERNEL_H
 #define LMP_TRIBO_SPH_KERNEL_H
@@ -25,9 +28,30 @@
 #define TRIBO_SPH_SIMD 0
 #endif
 #endif
+#ifndef TRIBO_SPH_SIMD_MIXED
+#if (defined(__AVX512F__) || defined(__AVX2__)) && !defined(__FAST_MATH__) && \
+    !defined(__INTEL_LLVM_COMPILER)
+#define TRIBO_SPH_SIMD_MIXED 1
+#else
+#define TRIBO_SPH_SIMD_MIXED 0
+#endif
+#endif
 
 namespace LAMMPS_NS {
 namespace TriboSPH {
+
+// the SIMD lanes of the pair loop in real type R (1: a scalar loop); the loop's neighbour
+// columns are padded to a multiple of it so that no pair falls into a scalar remainder
+template <class R> constexpr int simd_lanes()
+{
+  constexpr bool on = (sizeof(R) == sizeof(double)) ? TRIBO_SPH_SIMD : TRIBO_SPH_SIMD_MIXED;
+#if defined(__AVX512F__)
+  constexpr int bytes = 64;
+#else
+  constexpr int bytes = 32;
+#endif
+  return on ? bytes / static_cast<int>(sizeof(R)) : 1;
+}
 
 // exp(x) for x <= 0, to about 1 ulp, without a call or a branch so that loops that use it
 // vectorise: x = n ln2 + r with |r| <= ln2/2 (Cody-Waite, ln2 split in two), e^r by its
@@ -66,6 +90,38 @@ inline double exp_neg(double x)
   return p * scale;
 }
 
+// exp(x) for x <= 0 in single precision, the same way with fewer terms: e^r by its Taylor
+// series to r^7 (remainder below 5.2e-9 for |r| <= ln2/2, under a float's half ulp), ln 2 split
+// as in Cephes' expf (the high part has 9 significant bits, so n ln2_hi is exact), 2^n built in
+// the exponent bits.  Arguments below -87 give exp(-87) (about 1.6e-38), never a denormal.
+// Bound, tested against exp in double over [-87, 0] (test_kernel): 2 ulp.
+inline float exp_neg(float x)
+{
+  static constexpr float LOG2E = 1.44269504088896341f;
+  static constexpr float LN2_HI = 0.693359375f;
+  static constexpr float LN2_LO = -2.12194440e-4f;
+  static constexpr float SHIFT = 12582912.0f;    // 1.5 * 2^23: rounds to an integer
+  x = (x < -87.0f) ? -87.0f : x;
+  const float t = x * LOG2E + SHIFT;
+  const float n = t - SHIFT;
+  const float r = (x - n * LN2_HI) - n * LN2_LO;
+  float p = 1.0f / 5040.0f;    // 1/7!
+  p = p * r + 1.0f / 720.0f;
+  p = p * r + 1.0f / 120.0f;
+  p = p * r + 1.0f / 24.0f;
+  p = p * r + 1.0f / 6.0f;
+  p = p * r + 0.5f;
+  p = p * r + 1.0f;
+  p = p * r + 1.0f;
+  // the low 9 bits of t's mantissa are n mod 512; n + 127 shifted into the exponent is 2^n
+  uint32_t bits;
+  std::memcpy(&bits, &t, sizeof(bits));
+  bits = (bits + 127) << 23;
+  float scale;
+  std::memcpy(&scale, &bits, sizeof(scale));
+  return p * scale;
+}
+
 // the kernel's exp(-q^2)
 inline double kernel_exp(double x)
 {
@@ -76,14 +132,19 @@ inline double kernel_exp(double x)
 #endif
 }
 
+inline float kernel_exp(float x)
+{
+  return exp_neg(x);
+}
+
 // 1 / pi^{3/2}
 static constexpr double INV_PI32 = 0.17958712212516656;
 
 // W from r^2 (no square root, so that loops that use it vectorise)
-inline double kernel_w_rsq(double rsq, double h)
+template <class R> inline R kernel_w_rsq(R rsq, R h)
 {
-  const double q2 = rsq / (h * h);
-  return (2.5 - q2) * kernel_exp(-q2) * INV_PI32 / (h * h * h);
+  const R q2 = rsq / (h * h);
+  return (R(2.5) - q2) * kernel_exp(-q2) * R(INV_PI32) / (h * h * h);
 }
 
 // W(r,h)
@@ -103,11 +164,11 @@ inline double kernel_dwdr(double r, double h)
 
 // (1/r) dW/dr from r^2 and 1/h, so that grad_i W_ij = kernel_f_inv(r_ij^2, 1/h) (x_i - x_j)
 // needs neither a sqrt nor a division
-inline double kernel_f_inv(double rsq, double hinv)
+template <class R> inline R kernel_f_inv(R rsq, R hinv)
 {
-  const double hinv2 = hinv * hinv;
-  const double q2 = rsq * hinv2;
-  return -2.0 * (3.5 - q2) * kernel_exp(-q2) * INV_PI32 * hinv2 * hinv2 * hinv;
+  const R hinv2 = hinv * hinv;
+  const R q2 = rsq * hinv2;
+  return R(-2.0) * (R(3.5) - q2) * kernel_exp(-q2) * R(INV_PI32) * hinv2 * hinv2 * hinv;
 }
 
 // the same from h

@@ -17,17 +17,19 @@
 namespace LAMMPS_NS {
 namespace TriboSPH {
 
-// where the compacted neighbours go; each array needs room for jnum entries
-struct Compacted {
+// where the compacted neighbours go; each array needs room for jnum entries.  R: double, or
+// float for the mixed pass (computed in double, then rounded: x_i - x_j keeps its digits)
+template <class R> struct Compacted {
   int *j;
-  double *dx, *dy, *dz, *rsq, *h;
+  R *dx, *dy, *dz, *rsq, *h;
 };
 
 // x: positions (3 per atom); h: smoothing lengths with stride hstride; mask: NEIGHMASK.
 // Returns the number of neighbours inside the support.
+template <class R, class H>
 inline int compact_neighbours(const int *jlist, int jnum, int mask, const double *x,
-                              const double *h, int hstride, double xi, double yi, double zi,
-                              double hi, double kcutsq, const Compacted &out)
+                              const H *h, int hstride, double xi, double yi, double zi,
+                              double hi, double kcutsq, const Compacted<R> &out)
 {
   int n = 0;
   for (int jj = 0; jj < jnum; jj++) {
@@ -37,11 +39,11 @@ inline int compact_neighbours(const int *jlist, int jnum, int mask, const double
     const double hij = 0.5 * (hi + h[(long) hstride * j]);
     // the slot is taken over by the next entry unless this one is inside
     out.j[n] = j;
-    out.dx[n] = dx;
-    out.dy[n] = dy;
-    out.dz[n] = dz;
-    out.rsq[n] = rsq;
-    out.h[n] = hij;
+    out.dx[n] = static_cast<R>(dx);
+    out.dy[n] = static_cast<R>(dy);
+    out.dz[n] = static_cast<R>(dz);
+    out.rsq[n] = static_cast<R>(rsq);
+    out.h[n] = static_cast<R>(hij);
     n += (rsq < kcutsq * hij * hij);
   }
   return n;

@@ -39,25 +39,26 @@ inline double smoothing_length(double mass, double rho, double eta)
 
 // Monaghan's artificial viscosity Pi_ij for an approaching pair (vdotr < 0), else 0.
 // phi = h v_ij.r_ij / (r^2 + eps h^2);  Pi = (-A c phi + B phi^2) / rho_ij.
-inline double monaghan_pi(double vdotr, double rsq, double h, double c, double rho, double a,
-                          double b, double eps)
+// (R: double, or float in the mixed pass, as for the pair terms below)
+template <class R>
+inline R monaghan_pi(R vdotr, R rsq, R h, R c, R rho, R a, R b, R eps)
 {
-  if (vdotr >= 0.0) return 0.0;
-  const double phi = h * vdotr / (rsq + eps * h * h);
+  if (vdotr >= R(0)) return R(0);
+  const R phi = h * vdotr / (rsq + eps * h * h);
   return (-a * c * phi + b * phi * phi) / rho;
 }
 
 // Harmonic-mean conductivity of a pair, 4 k_i k_j / (k_i + k_j)  (= 2 k for equal k).
-inline double pair_conductivity(double ki, double kj)
+template <class R> inline R pair_conductivity(R ki, R kj)
 {
-  const double sum = ki + kj;
-  return (sum > 0.0) ? 4.0 * ki * kj / sum : 0.0;
+  const R sum = ki + kj;
+  return (sum > R(0)) ? R(4) * ki * kj / sum : R(0);
 }
 
 // Cleary-Monaghan conduction: du_i/dt contribution per unit m_j,
 //   (1/(rho_i rho_j)) kk (T_i - T_j) (r.grad_i W) / (r^2 + eps h^2),  with r.grad_i W = F r^2.
-inline double conduction_rate(double kk, double dT, double f, double rsq, double h,
-                              double rhoi, double rhoj, double eps)
+template <class R>
+inline R conduction_rate(R kk, R dT, R f, R rsq, R h, R rhoi, R rhoj, R eps)
 {
   return kk * dT * f * rsq / ((rsq + eps * h * h) * rhoi * rhoj);
 }
