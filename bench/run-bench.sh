@@ -2,7 +2,7 @@
 # Side-by-side speed on the reference block (bench/in.block, 25,215 particles, one MPI rank):
 # tribo/sph with stress and conduction on, and each off, against MACHDYN smd/ulsph and the SPH
 # package's sph/taitwater + sph/heatconduction, in alternating rounds of one run each; the
-# same tribo/sph input also with the plugin built for AVX2 (-D TRIBO_SPH_ARCH=haswell, in
+# same tribo/sph input also with the plugin built for AVX2 (-D TRIBO_SPH_ARCH=x86-64-v3, in
 # build-avx2/, configured here when missing) and with the scalar pair loop of the default
 # build; the median of the rounds and the ratios go to doc/performance.md.
 # Then scaling: blocks of about 1e4, 1e5 and 1e6 particles (time per particle-step and memory
@@ -19,6 +19,7 @@
 #   BENCH_SCENE_DIR=DIR bench/run-bench.sh ...  scene runs in DIR (complete ones are kept)
 #   BENCH_SIZES="26 82" bench/run-bench.sh ...  other block sizes (nx = ny sites; nz = 15)
 #   BENCH_MAIN=0 bench/run-bench.sh ...   without the main job and its accuracy
+#   (a section not run is carried over from the file as it was, marked so)
 #   BENCH_MAIN_REF_DIR=DIR bench/run-bench.sh ...  the whole-slide reference run in DIR (SPH,
 #       dt 15 ps: about 40 min on 2 cores; a complete one is kept)
 set -euo pipefail
@@ -41,6 +42,19 @@ if [ ! -s "$notes" ]; then
   exit 1
 fi
 sed -i "/$notes_start/,\$d" "$top/doc/performance.md"
+# the generated sections as they were: a section not run this time is carried over from here
+previous=$(mktemp)
+cp "$top/doc/performance.md" "$previous"
+keep_section() {
+  local heading=$1
+  awk -v h="$heading" 'index($0, h) == 1 {on = 1; print; next} on && /^## / {exit} on' "$previous" > "$previous.sec"
+  if [ -s "$previous.sec" ]; then
+    { echo; head -n 1 "$previous.sec"; echo
+      echo "(Not run this time: carried over from the previous generation of this file, of $(grep -m1 -oE 'on [0-9]{4}-[0-9]{2}-[0-9]{2}' "$previous" | cut -c4-).)"
+      tail -n +2 "$previous.sec"; } >> "$top/doc/performance.md"
+  fi
+  rm -f "$previous.sec"
+}
 restore_notes() {
   [ -s "$notes" ] || return 0
   # one blank line between the tables and the notes
@@ -51,6 +65,10 @@ restore_notes() {
 trap restore_notes EXIT
 declare -A runs=(
   [tribo-stress-cond]="in.tribo -var stress elastic -var cond yes"
+  [tribo-stress-cond-mixed]="in.tribo -var stress elastic -var cond yes -var precision mixed"
+  [tribo-plastic]="in.tribo -var stress elastic -var cond yes -var plastic yes"
+  [tribo-plastic-mixed]="in.tribo -var stress elastic -var cond yes -var plastic yes -var precision mixed"
+  [smd-ulsph-plastic]="in.ulsph -var plastic yes"
   [tribo-stress]="in.tribo -var stress elastic -var cond no"
   [tribo-cond]="in.tribo -var stress none -var cond yes"
   [tribo-bare]="in.tribo -var stress none -var cond no"
@@ -58,17 +76,19 @@ declare -A runs=(
   [sph-taitwater-heat]="in.taitwater"
   [rheo-thermal]="in.rheo"
   [tribo-stress-cond-avx2]="in.tribo -var stress elastic -var cond yes"
+  [tribo-stress-cond-avx2-mixed]="in.tribo -var stress elastic -var cond yes -var precision mixed"
   [tribo-stress-cond-scalar]="in.tribo -var stress elastic -var cond yes"
 )
-order=(tribo-stress-cond smd-ulsph tribo-stress sph-taitwater-heat tribo-cond rheo-thermal tribo-bare
-       tribo-stress-cond-avx2 tribo-stress-cond-scalar)
+order=(tribo-stress-cond tribo-stress-cond-mixed smd-ulsph tribo-stress sph-taitwater-heat tribo-cond
+       rheo-thermal tribo-bare tribo-stress-cond-avx2 tribo-stress-cond-avx2-mixed
+       tribo-stress-cond-scalar tribo-plastic tribo-plastic-mixed smd-ulsph-plastic)
 # the other builds of the plugin, each alone in a directory for LAMMPS_PLUGIN_PATH
 declare -A plugdir
 lammps_root=$(dirname "$(dirname "$LMP")")
 if [ "${BENCH_SIDE:-1}" = 1 ]; then
   if [ ! -f "$top/build-avx2/tribosphplugin.so" ]; then
     cmake -S "$top" -B "$top/build-avx2" -G Ninja -D CMAKE_BUILD_TYPE=Release -D ENABLE_TESTING=off \
-      -D TRIBO_SPH_ARCH=haswell -D LAMMPS_ROOT="$lammps_root" > /dev/null
+      -D TRIBO_SPH_ARCH=x86-64-v3 -D LAMMPS_ROOT="$lammps_root" > /dev/null
   fi
   cmake --build "$top/build-avx2" --target tribosphplugin > /dev/null
   plugs=$(mktemp -d)
@@ -76,6 +96,7 @@ if [ "${BENCH_SIDE:-1}" = 1 ]; then
   ln -s "$top/build-avx2/tribosphplugin.so" "$plugs/avx2/tribosphplugin.so"
   ln -s "$top/build/tribosph_scalar.so" "$plugs/scalar/tribosphplugin.so"
   plugdir[tribo-stress-cond-avx2]=$plugs/avx2
+  plugdir[tribo-stress-cond-avx2-mixed]=$plugs/avx2
   plugdir[tribo-stress-cond-scalar]=$plugs/scalar
 fi
 # BENCH_SIDE=0 keeps the file and appends the other parts to it
@@ -126,8 +147,14 @@ if [ "${BENCH_SIDE:-1}" = 1 ]; then
     echo "density and sound speed, linear pressure, constant and artificial viscosity and thermal"
     echo "conduction (fix rheo/thermal); quintic kernel of support 3.6 a; it also builds a full list."
     echo "tribo-stress-cond-avx2: the first row's input with the plugin built for AVX2 (-D"
-    echo "TRIBO_SPH_ARCH=haswell: no AVX-512, the pair terms in the scalar loop); tribo-stress-cond-scalar:"
+    echo "TRIBO_SPH_ARCH=x86-64-v3: no AVX-512, the double pass in the scalar loop); tribo-stress-cond-scalar:"
     echo "the same with the default build's scalar pair loop (tribosph_scalar.so, TRIBO_SPH_SIMD=0)."
+    echo "Rows *-mixed: the same input with \`pair_style tribo/sph precision mixed\` (the pair terms in"
+    echo "single precision on 16 AVX-512 or 8 AVX2 lanes; its errors: the section on mixed precision"
+    echo "below).  tribo-plastic and smd-ulsph-plastic: linear plasticity (\`plastic linear 0.1 1e2\` and"
+    echo "\`*STRENGTH_LINEAR_PLASTIC 5.25e7 0.1 1e2\`: yield stress 100 Pa, hardening 100 kPa, low enough"
+    echo "that the block's thermal motion keeps the return mapping of every atom busy)."
+    echo "CPU model as /proc/cpuinfo gives it: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')."
     echo
     echo "![speed side by side](performance-speed.png)"
   } > "$top/doc/performance.md"
@@ -135,6 +162,13 @@ if [ "${BENCH_SIDE:-1}" = 1 ]; then
     printf '%s %s\n' "$name" "$(median "${speeds[$name]}")"
   done > "$top/doc/performance-speed.dat"
   /usr/bin/python3 "$top/bench/plot-speed.py" "$top/doc/performance-speed.dat" "$top/doc/performance-speed.png"
+  ulp=$(median "${speeds[smd-ulsph-plastic]}")
+  {
+    echo
+    printf 'With plasticity: tribo-plastic / smd-ulsph-plastic = %.2f, tribo-plastic-mixed / smd-ulsph-plastic = %.2f.\n' \
+      "$(awk -v a="$(median "${speeds[tribo-plastic]}")" -v b="$ulp" 'BEGIN{print a/b}')" \
+      "$(awk -v a="$(median "${speeds[tribo-plastic-mixed]}")" -v b="$ulp" 'BEGIN{print a/b}')"
+  } >> "$top/doc/performance.md"
 fi
 
 # one run: prints "katom-step/s bytes-per-particle" (memory: LAMMPS's per-rank average times
@@ -161,19 +195,21 @@ if [ "${BENCH_SCALING:-1}" = 1 ]; then
     echo "Blocks of nx x nx x 15 sites; steps chosen for about 1e7 particle-steps per run (at least 10)."
     echo "Memory: LAMMPS's own accounting (atoms, neighbour lists, per-atom arrays) after setup."
     echo
-    echo "| particles | steps | tribo/sph katom-step/s | ns / particle-step | bytes / particle | smd/ulsph katom-step/s | smd/ulsph bytes / particle | speed ratio |"
-    echo "| --- | --- | --- | --- | --- | --- | --- | --- |"
+    echo "| particles | steps | tribo/sph katom-step/s | ns / particle-step | bytes / particle | mixed katom-step/s | mixed bytes / particle | smd/ulsph katom-step/s | smd/ulsph bytes / particle | speed ratio | mixed speed ratio |"
+    echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
   } >> "$top/doc/performance.md"
   for nx in ${BENCH_SIZES:-26 82 258}; do
     n=$((nx * nx * 15))
     st=$(( 10000000 / n )); [ $st -ge 10 ] || st=10
     read -r ts tm < <(measure 1 $n -in in.tribo -var nx $nx -var ny $nx -var nsteps $st)
+    read -r xs xm < <(measure 1 $n -in in.tribo -var nx $nx -var ny $nx -var nsteps $st -var precision mixed)
     read -r us um < <(measure 1 $n -in in.ulsph -var nx $nx -var ny $nx -var nsteps $st)
-    printf 'size %8d  tribo %8s katom-step/s %6s B/atom   ulsph %8s katom-step/s %6s B/atom\n' \
-      $n "$ts" "$tm" "$us" "$um"
-    printf '| %d | %d | %s | %.2f | %s | %s | %s | %.2f |\n' $n $st "$ts" \
-      "$(awk -v s="$ts" 'BEGIN {print 1e6 / s}')" "$tm" "$us" "$um" \
-      "$(awk -v a="$ts" -v b="$us" 'BEGIN {print a / b}')" >> "$top/doc/performance.md"
+    printf 'size %8d  tribo %8s katom-step/s %6s B/atom  mixed %8s %6s B/atom  ulsph %8s katom-step/s %6s B/atom\n' \
+      $n "$ts" "$tm" "$xs" "$xm" "$us" "$um"
+    printf '| %d | %d | %s | %.2f | %s | %s | %s | %s | %s | %.2f | %.2f |\n' $n $st "$ts" \
+      "$(awk -v s="$ts" 'BEGIN {print 1e6 / s}')" "$tm" "$xs" "$xm" "$us" "$um" \
+      "$(awk -v a="$ts" -v b="$us" 'BEGIN {print a / b}')" \
+      "$(awk -v a="$xs" -v b="$us" 'BEGIN {print a / b}')" >> "$top/doc/performance.md"
   done
   n=25215
   read -r s1 _ < <(measure 1 $n -in in.tribo -var nsteps "$nsteps")
@@ -191,7 +227,9 @@ if [ "${BENCH_SCALING:-1}" = 1 ]; then
       "$(awk -v a="$s2" -v b="$s1" 'BEGIN {print a / b}')" "$(awk -v a="$s2" -v b="$s1" 'BEGIN {print a / b / 2}')"
     printf '| 1 MPI rank x 2 OpenMP threads (-sf omp -pk omp 2) | %s | %.2f | %.2f |\n' "$so" \
       "$(awk -v a="$so" -v b="$s1" 'BEGIN {print a / b}')" "$(awk -v a="$so" -v b="$s1" 'BEGIN {print a / b / 2}')"
-  } >> "$top/doc/performance.md"
+  } >> "$top/doc/performance.md"else
+  keep_section "## Size scaling"
+  keep_section "## Ranks and threads"
 fi
 if [ "${BENCH_KNOBS:-1}" = 1 ]; then
   knobs=$(mktemp -d)
@@ -209,7 +247,8 @@ if [ "${BENCH_KNOBS:-1}" = 1 ]; then
     echo
     echo "![error against cost](performance-knobs.png)"
   } >> "$top/doc/performance.md"
-  rm -rf "$knobs"
+else
+  keep_section "## Speed against error: the knobs"
 fi
 if [ "${BENCH_SCENE:-1}" = 1 ]; then
   # a run already complete in BENCH_SCENE_DIR is kept (run-scene-knobs.sh)
@@ -233,6 +272,36 @@ if [ "${BENCH_SCENE:-1}" = 1 ]; then
     echo
     echo "![scene knobs](performance-scene-knobs.png)"
   } >> "$top/doc/performance.md"
+else
+  keep_section "## Speed against error on the paper's scene"
+fi
+if [ "${BENCH_KNOBS:-1}" = 1 ]; then
+  # the mixed pass against the double pass: the knob rows, the drift, the scene rows, the
+  # brute-force check of the unit test
+  prec=$(mktemp -d)
+  for p in double mixed; do
+    "$LMP" -in in.drift -var precision $p -log "$prec/drift-$p.log" -screen none
+  done
+  "$top/build/unittest/test_pair_tribo_sph" --gtest_filter='*Mixed*' > "$prec/test.out" 2>&1 ||
+    { echo "run-bench: test_pair_tribo_sph's mixed variants failed:"; tail -5 "$prec/test.out"; exit 1; }
+  scene_arg=()
+  [ "${BENCH_SCENE:-1}" = 1 ] && scene_arg=("$scene")
+  /usr/bin/python3 "$top/bench/precision_table.py" "$prec/precision.md" "$knobs" \
+    "$prec/drift-double.log" "$prec/drift-mixed.log" "$prec/test.out" "${scene_arg[@]}"
+  {
+    echo
+    echo "## Mixed precision: its errors against the double pass"
+    echo
+    echo "\`pair_style tribo/sph precision mixed\` against the default double pass on the items of the"
+    echo "error study: the knob study's closed forms (rows cut3-default and mixed above), the energy"
+    echo "drift of a free block (bench/in.drift, courant 0.15), the paper's scene (rows study-cut3-dt50ps"
+    echo "and mixed-cut3-dt50ps above, when that study ran) and the largest error of the rates of a"
+    echo "random two-material cluster against an independent brute-force sum in double"
+    echo "(test_pair_tribo_sph, variants *Mixed*, whose bound is 1e-6)."
+    echo
+    cat "$prec/precision.md"
+  } >> "$top/doc/performance.md"
+  rm -rf "$knobs" "$prec"
 fi
 if [ "${BENCH_MAIN:-1}" = 1 ]; then
   # README command 1 from scratch, timed with its set-up check and analysis
@@ -288,6 +357,9 @@ if [ "${BENCH_MAIN:-1}" = 1 ]; then
     cat "$main/accuracy.md"
   } >> "$top/doc/performance.md"
   rm -rf "$main" "${other:-}" "$study"
+else
+  keep_section "## The main job"
 fi
+rm -f "$previous"
 restore_notes
 echo "run-bench: wrote doc/performance.md"

@@ -5,7 +5,7 @@
     knobs.py RUNS_DIR OUT.md OUT.png
 
 RUNS_DIR holds one directory per setting with heat.dump, wave.dat, log.heat, log.wave and
-setting.txt (name a cut hmode courant)."""
+setting.txt (name a cut hmode courant [precision])."""
 import math
 import os
 import re
@@ -73,21 +73,23 @@ def main(runs, out_md, out_png):
         if not all(os.path.isfile(os.path.join(d, f)) for f in files):
             print("knobs.py: %s is incomplete, left out" % d)
             continue
-        _, a, cut, hmode, courant = open(os.path.join(d, "setting.txt")).read().split()
+        fields = open(os.path.join(d, "setting.txt")).read().split()
+        a, cut, hmode, courant = fields[1:5]
+        prec = fields[5] if len(fields) > 5 else "double"
         a, cut, courant = float(a), float(cut), float(courant)
-        r = {"name": name, "a": a, "cut": cut, "hmode": hmode, "courant": courant}
+        r = {"name": name, "a": a, "cut": cut, "hmode": hmode, "courant": courant, "prec": prec}
         r["heat_err"] = heat_error(os.path.join(d, "heat.dump"), a)
         r["heat_s"], r["heat_steps"], r["heat_atoms"] = loop_time(os.path.join(d, "log.heat"))
         c = wave_speed(os.path.join(d, "wave.dat"))
         r["wave_err"] = c / C_THEORY - 1.0
         r["wave_s"], r["wave_steps"], r["wave_atoms"] = loop_time(os.path.join(d, "log.wave"))
         rows.append(r)
-    md = ["| setting | spacing (um) | cutoff / h | h | courant | heat: rms error / 100 K | "
+    md = ["| setting | spacing (um) | cutoff / h | h | courant | precision | heat: rms error / 100 K | "
           "heat: loop s (atoms) | wave: c / c_theory - 1 | wave: loop s (atoms, steps) |",
-          "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+          "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
     for r in rows:
-        md.append("| %s | %.4g | %.3g | %s | %.3g | %.2e | %.2f (%d) | %+.2e | %.2f (%d, %d) |" % (
-            r["name"], r["a"], r["cut"], r["hmode"], r["courant"], r["heat_err"], r["heat_s"],
+        md.append("| %s | %.4g | %.3g | %s | %.3g | %s | %.2e | %.2f (%d) | %+.2e | %.2f (%d, %d) |" % (
+            r["name"], r["a"], r["cut"], r["hmode"], r["courant"], r["prec"], r["heat_err"], r["heat_s"],
             r["heat_atoms"], r["wave_err"], r["wave_s"], r["wave_atoms"], r["wave_steps"]))
     with open(out_md, "w") as f:
         f.write("\n".join(md) + "\n")

@@ -5,7 +5,7 @@ rise of each setting against the first (the finest), as a markdown table and a P
     scene_knobs.py RUNS_DIR OUT.md OUT.png
 
 RUNS_DIR holds one directory per setting with mu.dat, temps.dat (in.friction-iron's fix
-ave/time files), log.lammps and setting.txt (name kcut hmode dt [mode]); a run that stopped has no
+ave/time files), log.lammps and setting.txt (name kcut hmode dt [mode [precision]]); a run that stopped has no
 "Loop time" line in its log and is reported as such."""
 import os
 import re
@@ -24,8 +24,9 @@ def read_run(d):
     fields = open(os.path.join(d, "setting.txt")).read().split()
     name, kcut, hmode, dt = fields[:4]
     mode = fields[4] if len(fields) > 4 else "sph"
+    prec = fields[5] if len(fields) > 5 else "double"
     run = {"name": name, "kcut": float(kcut), "hmode": hmode, "dt": float(dt), "dir": d,
-           "mode": mode}
+           "mode": mode, "prec": prec}
     log = open(os.path.join(d, "log.lammps")).read()
     m = re.search(r"Loop time of ([\d.eE+-]+) on (\d+) procs for (\d+) steps", log)
     run["ok"] = m is not None
@@ -67,8 +68,10 @@ def main(runs_dir, out_md, out_png):
              "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
     main = next(r for r in runs if r["name"].startswith("study"))
     for r in sorted(runs, key=lambda r: (not r["name"].startswith("finest"), r["name"])):
-        head = "| %s | %s | %g | %s | %g |" % (r["name"], "SPH" if r["mode"] == "sph" else "rigid",
-                                              r["kcut"], r["hmode"], r["dt"] * 1e6)
+        bodies = ("SPH" if r["mode"] == "sph" else "rigid") + (
+            ", mixed precision" if r["prec"] == "mixed" else "")
+        head = "| %s | %s | %g | %s | %g |" % (r["name"], bodies, r["kcut"], r["hmode"],
+                                              r["dt"] * 1e6)
         if not r["ok"]:
             lines.append(head + " stopped: %s | | | | | | |" % r["why"].replace("|", "/"))
             continue
