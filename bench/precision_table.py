@@ -55,10 +55,10 @@ def main(out, knobs_dir, drift_double, drift_mixed, test_out, scene_dir=None):
             grid = np.linspace(scene_knobs.A_CG, end, 400)
             rms = float(np.sqrt(np.mean((np.interp(grid, mix["dist"], mix["mu"]) -
                                          np.interp(grid, ref["dist"], ref["mu"])) ** 2)))
-            rows.append(("paper's scene: mean mu (first %.1f um)" % end, "%+.5f" % ref["mu_mean"],
+            rows.append(("paper's scene: mean mu from 1 a_CG to %.1f um" % end, "%+.5f" % ref["mu_mean"],
                          "%+.5f" % mix["mu_mean"], "%+.1e" % (mix["mu_mean"] - ref["mu_mean"])))
             rows.append(("paper's scene: rms of mu(x), mixed - double", "", "", "%.1e" % rms))
-            rows.append(("paper's scene: L4 rise (K)", "%.5f" % ref["dT_L4"], "%.5f" % mix["dT_L4"],
+            rows.append(("paper's scene: L4 rise (K; temps.dat keeps 6 digits of T, 1e-3 K)", "%.5f" % ref["dT_L4"], "%.5f" % mix["dT_L4"],
                          "%+.1e" % (mix["dT_L4"] - ref["dT_L4"])))
             rows.append(("paper's scene: loop time (s, 2 ranks)", "%.1f" % ref["loop"],
                          "%.1f" % mix["loop"], "%.2f x" % (ref["loop"] / mix["loop"])))

@@ -227,7 +227,8 @@ if [ "${BENCH_SCALING:-1}" = 1 ]; then
       "$(awk -v a="$s2" -v b="$s1" 'BEGIN {print a / b}')" "$(awk -v a="$s2" -v b="$s1" 'BEGIN {print a / b / 2}')"
     printf '| 1 MPI rank x 2 OpenMP threads (-sf omp -pk omp 2) | %s | %.2f | %.2f |\n' "$so" \
       "$(awk -v a="$so" -v b="$s1" 'BEGIN {print a / b}')" "$(awk -v a="$so" -v b="$s1" 'BEGIN {print a / b / 2}')"
-  } >> "$top/doc/performance.md"else
+  } >> "$top/doc/performance.md"
+else
   keep_section "## Size scaling"
   keep_section "## Ranks and threads"
 fi
@@ -282,7 +283,7 @@ if [ "${BENCH_KNOBS:-1}" = 1 ]; then
   for p in double mixed; do
     "$LMP" -in in.drift -var precision $p -log "$prec/drift-$p.log" -screen none
   done
-  "$top/build/unittest/test_pair_tribo_sph" --gtest_filter='*Mixed*' > "$prec/test.out" 2>&1 ||
+  (cd "$prec" && "$top/build/unittest/test_pair_tribo_sph" --gtest_filter='*Mixed*') > "$prec/test.out" 2>&1 ||
     { echo "run-bench: test_pair_tribo_sph's mixed variants failed:"; tail -5 "$prec/test.out"; exit 1; }
   scene_arg=()
   [ "${BENCH_SCENE:-1}" = 1 ] && scene_arg=("$scene")
