@@ -13,11 +13,7 @@ import os
 import re
 import sys
 
-import numpy as np
-
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "knobs"))
-import knobs  # noqa: E402
-import scene_knobs  # noqa: E402
+from tribo_sph import knobs
 
 
 def knob_row(runs, name):
@@ -46,15 +42,13 @@ def main(out, knobs_dir, drift_double, drift_mixed, test_out, scene_dir=None):
     rows.append(("free block (in.drift): energy change over 600 steps", "%+.4e" % dd, "%+.4e" % dm,
                  "%+.1e" % (dm - dd)))
     if scene_dir:
-        ref = scene_knobs.read_run(os.path.join(scene_dir, "study-cut3-dt50ps"))
-        mix = scene_knobs.read_run(os.path.join(scene_dir, "mixed-cut3-dt50ps"))
+        ref = knobs.read_run(os.path.join(scene_dir, "study-cut3-dt50ps"))
+        mix = knobs.read_run(os.path.join(scene_dir, "mixed-cut3-dt50ps"))
         if ref["ok"] and mix["ok"]:
             end = min(ref["dist"][-1], ref["tdist"][-1], mix["dist"][-1], mix["tdist"][-1])
             for r in (ref, mix):
-                scene_knobs.at_common_end(r, end)
-            grid = np.linspace(scene_knobs.A_CG, end, 400)
-            rms = float(np.sqrt(np.mean((np.interp(grid, mix["dist"], mix["mu"]) -
-                                         np.interp(grid, ref["dist"], ref["mu"])) ** 2)))
+                knobs.at_common_end(r, end)
+            rms = knobs.mu_rms(mix, ref, end)
             rows.append(("paper's scene: mean mu from 1 a_CG to %.1f um" % end, "%+.5f" % ref["mu_mean"],
                          "%+.5f" % mix["mu_mean"], "%+.1e" % (mix["mu_mean"] - ref["mu_mean"])))
             rows.append(("paper's scene: rms of mu(x), mixed - double", "", "", "%.1e" % rms))

@@ -8,46 +8,9 @@ RUNS_DIR holds one directory per setting with mu.dat, temps.dat (in.friction-iro
 ave/time files), log.lammps and setting.txt (name kcut hmode dt [mode [precision]]); a run that stopped has no
 "Loop time" line in its log and is reported as such."""
 import os
-import re
 import sys
 
-import numpy as np
-
-A_CG = 0.855    # um: mu is averaged from the end of the first stick-slip period on
-
-
-def load(path):
-    return np.loadtxt(path, comments="#", ndmin=2)
-
-
-def read_run(d):
-    fields = open(os.path.join(d, "setting.txt")).read().split()
-    name, kcut, hmode, dt = fields[:4]
-    mode = fields[4] if len(fields) > 4 else "sph"
-    prec = fields[5] if len(fields) > 5 else "double"
-    run = {"name": name, "kcut": float(kcut), "hmode": hmode, "dt": float(dt), "dir": d,
-           "mode": mode, "prec": prec}
-    log = open(os.path.join(d, "log.lammps")).read()
-    m = re.search(r"Loop time of ([\d.eE+-]+) on (\d+) procs for (\d+) steps", log)
-    run["ok"] = m is not None
-    if not m:
-        err = re.search(r"ERROR: (.*)", log)
-        run["why"] = err.group(1)[:120] if err else "no Loop time line"
-        return run
-    run["loop"], run["steps"] = float(m.group(1)), int(m.group(3))
-    mu = load(os.path.join(d, "mu.dat"))
-    temps = load(os.path.join(d, "temps.dat"))
-    run["dist"], run["mu"] = mu[:, 1], mu[:, 2]
-    run["tdist"], run["TL4"] = temps[:, 1], temps[:, 5]    # columns: step dist L1..L5
-    return run
-
-
-def at_common_end(run, end):
-    """mean mu over [a_CG, end] and the L4 rise at end, the same distance for every run
-    (the output rows of runs with other time steps fall at other distances)"""
-    grid = np.linspace(A_CG, end, 400)
-    run["mu_mean"] = float(np.mean(np.interp(grid, run["dist"], run["mu"])))
-    run["dT_L4"] = float(np.interp(end, run["tdist"], run["TL4"]) - run["TL4"][0])
+from tribo_sph.knobs import at_common_end, mu_rms, read_run
 
 
 def main(runs_dir, out_md, out_png):
@@ -61,8 +24,6 @@ def main(runs_dir, out_md, out_png):
     for r in runs:
         if r["ok"]:
             at_common_end(r, end)
-    grid = np.linspace(A_CG, end, 400)
-    mu_ref = np.interp(grid, ref["dist"], ref["mu"])
     lines = ["| setting | bodies | cutoff / h | h | dt (ps) | loop s (steps) | cost / study | mean mu "
              "| mu - mu_finest | rms of mu(x) - mu_finest(x) | L4 rise (K) | rise - rise_finest (K) |",
              "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
@@ -75,7 +36,7 @@ def main(runs_dir, out_md, out_png):
         if not r["ok"]:
             lines.append(head + " stopped: %s | | | | | | |" % r["why"].replace("|", "/"))
             continue
-        r["rms"] = float(np.sqrt(np.mean((np.interp(grid, r["dist"], r["mu"]) - mu_ref) ** 2)))
+        r["rms"] = mu_rms(r, ref, end)
         r["cost"] = r["loop"] / main["loop"]
         lines.append(head + " %.1f (%d) | %.2f | %+.4f | %+.4f | %.4f | %.4f | %+.4f |" % (
             r["loop"], r["steps"], r["cost"], r["mu_mean"], r["mu_mean"] - ref["mu_mean"],
