@@ -279,23 +279,39 @@ INSTANTIATE_TEST_SUITE_P(
           (o.mixed ? "Mixed" : "");
     });
 
+// a 6 x 6 x 6 iron lattice, periodic in x and y, with smooth fields of temperature and density
+// and random velocities, evaluated once
+class LatticeBlock : public TriboTest::LammpsTest {
+ protected:
+  void block(const std::string &pair_style, const std::string &newton = "on")
+  {
+    cmds({"units micro", "atom_style atomic", "atom_modify map array", "boundary p p f",
+          "newton " + newton, "lattice sc 0.855", "region box block 0 6 0 6 -0.5 5.5",
+          "create_box 1 box", "create_atoms 1 box", "mass 1 4.9128", "comm_modify vel yes",
+          "pair_style " + pair_style, "pair_coeff 1 1 7.86 1.075e8 5.25e7"});
+  }
+  // the fixes and the state (also after a restart, which keeps neither), then run 0
+  void state(const std::vector<std::string> &before_run = {})
+  {
+    cmds({"fix sph all tribo/sph", "fix heat all tribo/heat Fe.thermal",
+          "variable t atom 300+20*sin(x)*cos(y)", "set group all temperature v_t",
+          "variable r atom 7.86*(1+0.03*sin(2*x+z))", "set group all d_tribo_rho v_r",
+          "velocity all create 300.0 17 loop geom units box"});
+    cmds(before_run);
+    cmd("run 0 post no");
+  }
+};
+
 // tribo/sph/omp (package omp 2) equals tribo/sph: forces, rates and virial of one evaluation
 // to 1e-12 (only the order of the sums differs)
-class PairOMP : public TriboTest::LammpsTest, public ::testing::WithParamInterface<const char *> {
+class PairOMP : public LatticeBlock, public ::testing::WithParamInterface<const char *> {
  protected:
   static constexpr int NV = 7;    // f (3), d rho/dt, du/dt, dS_xx/dt, dS_xy/dt
   std::vector<double> run_block(const std::string &style, const std::string &newton)
   {
     if (style == "tribo/sph/omp") cmd("package omp 2");
-    cmds({"units micro", "atom_style atomic", "atom_modify map array", "boundary p p f",
-          "newton " + newton, "lattice sc 0.855", "region box block 0 6 0 6 -0.5 5.5",
-          "create_box 1 box", "create_atoms 1 box", "mass 1 4.9128", "comm_modify vel yes"});
-    cmds({"pair_style " + style, "pair_coeff 1 1 7.86 1.075e8 5.25e7", "fix sph all tribo/sph",
-          "fix heat all tribo/heat Fe.thermal", "variable t atom 300+20*sin(x)*cos(y)",
-          "set group all temperature v_t", "variable r atom 7.86*(1+0.03*sin(2*x+z))",
-          "set group all d_tribo_rho v_r", "velocity all create 300.0 17 loop geom units box",
-          "compute p all pressure NULL virial", "thermo_style custom step c_p[*]",
-          "run 0 post no"});
+    block(style, newton);
+    state({"compute p all pressure NULL virial", "thermo_style custom step c_p[*]"});
     const int n = 216;
     std::vector<double> s(NV * n, 0.0), all(s.size());
     const double *drho = dvec("tribo_drho_prev");
@@ -349,23 +365,8 @@ INSTANTIATE_TEST_SUITE_P(Newton, PairOMP, ::testing::Values("on", "off"),
 
 // precision mixed is a setting of the restart file: a restarted run computes the mixed pass's
 // forces bit for bit, which differ from the double pass's (by about 1e-7 of the largest)
-class PairPrecision : public TriboTest::LammpsTest {
+class PairPrecision : public LatticeBlock {
  protected:
-  void block(const std::string &precision)
-  {
-    cmds({"units micro", "atom_style atomic", "atom_modify map array", "boundary p p f",
-          "lattice sc 0.855", "region box block 0 6 0 6 -0.5 5.5", "create_box 1 box",
-          "create_atoms 1 box", "mass 1 4.9128", "comm_modify vel yes",
-          "pair_style tribo/sph precision " + precision, "pair_coeff 1 1 7.86 1.075e8 5.25e7"});
-    state();
-  }
-  void state()
-  {
-    cmds({"fix sph all tribo/sph", "fix heat all tribo/heat Fe.thermal",
-          "variable t atom 300+20*sin(x)*cos(y)", "set group all temperature v_t",
-          "variable r atom 7.86*(1+0.03*sin(2*x+z))", "set group all d_tribo_rho v_r",
-          "velocity all create 300.0 17 loop geom units box", "run 0 post no"});
-  }
   std::vector<double> forces()
   {
     std::vector<double> f(3 * 216, 0.0), all(f.size());
@@ -378,11 +379,13 @@ class PairPrecision : public TriboTest::LammpsTest {
 
 TEST_F(PairPrecision, MixedSurvivesARestart)
 {
-  block("double");
+  block("tribo/sph precision double");
+  state();
   const auto fdouble = forces();
   close();
   open();
-  block("mixed");
+  block("tribo/sph precision mixed");
+  state();
   const auto fmixed = forces();
   cmd("write_restart tribotest_precision.restart");
   close();

@@ -1017,9 +1017,10 @@ inline void pair_terms(const AtomData<R> &data, const Settings<R> &set, const At
       }
     }
     if (HEAT) {
-      // (T_i - T_j): the high parts cancel exactly between close temperatures, the low parts
-      // (zero in the double pass) carry the digits that single precision would lose
-      const R dt = (ti - d.t(j)) + (tloi - d.tlo(j));
+      // T_i - T_j; in the mixed pass the high parts cancel exactly between close
+      // temperatures and the low parts carry the digits that single precision would lose
+      R dt = ti - d.t(j);
+      if constexpr (std::is_same<R, float>::value) dt += tloi - d.tlo(j);
       const R q = conduction_rate(pair_conductivity(ki, d.k(j)), dt, fk, rsq, hij, rhoi, rhoj, ve);
       dei += mj * q;
       dej -= mi * q;
@@ -1089,31 +1090,27 @@ template <class R> int pad_lanes(int n, int i, const Scratch<R> &sc)
   return npad;
 }
 
-AtomData<double> atom_data(const double *pr, const double *v, const double *ap, const float *,
-                           const float *, double)
-{
-  return {pr, v, ap};
-}
-
-AtomData<float> atom_data(const double *, const double *, const double *, const float *prf,
-                          const float *apf, float)
-{
-  return {prf, apf};
-}
-
 }    // namespace
 
 template <class R, int EVFLAG, int STRESS, int HEAT, int NEWTON, int ASTRESS, int MECH, int DISS>
 void PairTriboSPH::eval(int ifrom, int ito, const Accum &acc)
 {
-  const AtomData<R> d =
-      atom_data(rows(prep), rows(atom->v), rows(aprep), rows(prepf), rows(aprepf), R(0));
+  constexpr bool MIXED = std::is_same<R, float>::value;
+  // the records the pass reads; sweep 1 reads h from them too
+  AtomData<R> d;
+  const R *hh;
+  int hstride;
+  if constexpr (MIXED) {
+    d = {rows(prepf), rows(aprepf)};
+    hh = rows(prepf) + FH;
+    hstride = NPREPF;
+  } else {
+    d = {rows(prep), rows(atom->v), rows(aprep)};
+    hh = rows(prep) + PH;
+    hstride = NPREP;
+  }
   const Settings<R> set = {R(visc_a), R(visc_b), R(eps)};
   const double *const x = rows(atom->x);
-  // sweep 1 reads h from the record the pass reads
-  const R *const hh = (sizeof(R) == sizeof(double)) ? (const R *) (rows(prep) + PH)
-                                                    : (const R *) (rows(prepf) + FH);
-  const int hstride = (sizeof(R) == sizeof(double)) ? int(NPREP) : int(NPREPF);
   double *const f = rows(acc.f);
   const int nlocal = atom->nlocal;
   const double kcutsq = kcut * kcut;
@@ -1124,7 +1121,7 @@ void PairTriboSPH::eval(int ifrom, int ito, const Accum &acc)
   // the pair scratch of this call (a thread's own in the OPENMP variant), a column per value
   int cap = 1;
   for (int ii = ifrom; ii < ito; ii++) cap = MAX(cap, numneigh[ilist[ii]]);
-  cap += simd_lanes<R>() - 1;    // room for the padding
+  if (MIXED) cap += simd_lanes<R>() - 1;    // room for the padding
   std::vector<int> jidx(cap);
   std::vector<R> columns((size_t) (NIN + NOUT) * cap);
   Scratch<R> sc;
@@ -1140,7 +1137,7 @@ void PairTriboSPH::eval(int ifrom, int ito, const Accum &acc)
                                      x[3 * i], x[3 * i + 1], x[3 * i + 2], hh[(bigint) hstride * i],
                                      kcutsq, cols);
     SumsI si;
-    const int npad = std::is_same<R, float>::value ? pad_lanes(n, i, sc) : n;
+    const int npad = MIXED ? pad_lanes(n, i, sc) : n;
     pair_terms<R, STRESS, HEAT, ASTRESS, MECH, DISS>(d, set, ai, npad, sc, si);
     scatter<R, STRESS, NEWTON, MECH, DISS>(n, nlocal, sc, f, acc.sum);
 
