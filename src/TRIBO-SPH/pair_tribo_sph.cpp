@@ -908,8 +908,8 @@ template <class R> struct Settings {
 // sweep 2: the pair terms of atom i with its n compacted neighbours, in the real type R
 // (double, or float in the mixed pass, whose lanes hold twice as many pairs).  i's sums are
 // reduced in double in both: i then gets exactly the sum of the values that j gets with the
-// opposite sign, so momentum and the energy budget close to double round-off (lane sums in
-// float were 7 % faster on AVX-512 and broke both at 1e-7, doc/performance.md)
+// opposite sign, so momentum closes to double round-off (lane sums in float were 7 % faster
+// on AVX-512 and left momentum off by 1e-7 of the forces, doc/performance.md)
 template <class R, int STRESS, int HEAT, int ASTRESS, int MECH, int DISS>
 inline void pair_terms(const AtomData<R> &data, const Settings<R> &set, const AtomI<R> &ai, int n,
                        const Scratch<R> &sc, SumsI &out)
