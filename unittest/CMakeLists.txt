@@ -121,6 +121,7 @@ add_tribo_test(test_fix_tribo_heat RANKS 1 2 SOURCES test_fix_tribo_heat.cpp)
 add_tribo_test(test_bad_input SOURCES test_bad_input.cpp)
 add_tribo_test(test_hostile_input RANKS 1 2 SOURCES test_hostile_input.cpp)
 add_tribo_test(test_second_law RANKS 1 2 SOURCES test_second_law.cpp)
+add_tribo_test(test_pair_tribo_contact RANKS 1 2 SOURCES test_pair_tribo_contact.cpp)
 add_tribo_test(test_fix_tribo_source RANKS 1 2 SOURCES test_fix_tribo_source.cpp)
 add_tribo_test(test_plasticity RANKS 1 2 SOURCES test_plasticity.cpp
                ${CMAKE_SOURCE_DIR}/src/TRIBO-SPH/tribo_elastic_table.cpp

@@ -24,6 +24,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <utility>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -357,11 +358,17 @@ double FixTriboHeat::compute_vector(int n)
 {
   if (n == 1) return held_heat;
   if (n == 2) {
-    // pair tribo/interface's running total, where there is one
-    Pair *iface = force->pair_match("tribo/interface", 1, 0);
+    // the running totals of pair tribo/interface and pair tribo/contact, where there are any
+    double total = 0.0;
     int dim;
-    const auto *q = iface ? (const double *) iface->extract("friction_heat", dim) : nullptr;
-    return q ? *q : 0.0;
+    for (const auto &[style, name] : {std::pair<const char *, const char *>{"tribo/interface",
+                                                                           "friction_heat"},
+                                      {"tribo/contact", "slip_heat"}}) {
+      Pair *pair = force->pair_match(style, 1, 0);
+      const auto *q = pair ? (const double *) pair->extract(name, dim) : nullptr;
+      if (q) total += *q;
+    }
+    return total;
   }
   const double *temp = atom->temperature;
   double mine = 0.0, all;

@@ -478,16 +478,11 @@ void PairTriboInterface::eval(double *sums)
 
       if (COND) {
         const double hij = 0.5 * (hi + hlen[j]);
-        if (rsq < kcut * kcut * hij * hij) {
-          const double mi = atom_mass(atom, i);
-          const double mj = atom_mass(atom, j);
-          const double fk = TriboSPH::kernel_f(rsq, hij);
-          const double kk = TriboSPH::pair_conductivity(kappa[i], kappa[j]);
-          const double q = TriboSPH::conduction_rate(kk, temp[i] - temp[j], fk, rsq, hij, rho[i],
-                                                     rho[j], eps);
-          qint[i] += mi * mj * q;
-          if (jown) qint[j] -= mi * mj * q;
-        }
+        const double qc = TriboSPH::contact_conduction(
+            rsq, hij, kcut, eps, atom_mass(atom, i), atom_mass(atom, j), kappa[i], kappa[j],
+            temp[i], temp[j], rho[i], rho[j]);
+        qint[i] += qc;
+        if (jown) qint[j] -= qc;
       }
     }
   }

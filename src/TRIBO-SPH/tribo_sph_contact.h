@@ -12,6 +12,9 @@
 #ifndef LMP_TRIBO_SPH_CONTACT_H
 #define LMP_TRIBO_SPH_CONTACT_H
 
+#include "tribo_sph_kernel.h"
+#include "tribo_sph_physics.h"
+
 #include <cmath>
 
 namespace LAMMPS_NS {
@@ -74,6 +77,90 @@ inline double noise_power(const double *f, const double *v, double dt, double in
   const double fv = f[0] * v[0] + f[1] * v[1] + f[2] * v[2];
   const double ff = f[0] * f[0] + f[1] * f[1] + f[2] * f[2];
   return fv + 0.5 * dt * inv_mass * ff;
+}
+
+
+// heat power into atom i from atom j by conduction across a contact: the Cleary-Monaghan
+// term of the solid, m_i m_j kk (T_i - T_j) F / (rho_i rho_j (1 + eps h^2/r^2)), within the
+// kernel's range kcut h_ij of the pair (0 beyond it)
+inline double contact_conduction(double rsq, double hij, double kcut, double eps, double mi,
+                                 double mj, double ki, double kj, double ti, double tj,
+                                 double rhoi, double rhoj)
+{
+  if (!(rsq < kcut * kcut * hij * hij)) return 0.0;
+  const double fk = kernel_f(rsq, hij);
+  const double kk = pair_conductivity(ki, kj);
+  return mi * mj * conduction_rate(kk, ti - tj, fk, rsq, hij, rhoi, rhoj, eps);
+}
+
+// The contact law of pair tribo/contact for a pair that touches (r < d), dx = x_i - x_j:
+// - normal: U_n = 1/2 kn (d - r)^2, F_i = kn (d - r) dx / r (repulsion only);
+// - tangential: a stick spring on the elastic tangential displacement xi (the history),
+//   F_i = -kt xi, U_t = 1/2 kt |xi|^2, capped at the junction strength fmax = tau A: beyond
+//   it the pair slips and xi is returned to |xi| = fmax/kt.
+// With update, xi is first turned into the plane normal to dx with its length kept (a rigid
+// rotation of the pair neither stores nor releases energy), then grows by the tangential
+// part of du, the change of dx since the last step (the trial), then is returned.  The heat of the step is the
+// slip work of the trapezoidal rule, the mean of the spring's force before the step and
+// after the return times the slip length: 1/2 kt (|xi_old| + |xi|) (|xi_trial| - |xi|) >= 0.
+// With the elastic work of the same rule it closes the spring's account (work = stored
+// energy + heat) to round-off on a straight path, as the integrator's own trapezoidal
+// velocity update counts the work.  Without update (a setup or a minimizer's evaluation) xi
+// is left as it is and only the force is capped.
+struct ContactForce {
+  double f[3];      // the force on atom i
+  double energy;    // U_n + U_t (U_t: what the spring stores)
+  double heat;      // the slip heat of the step (energy, >= 0)
+  bool slip;        // the pair is at the junction strength
+};
+
+inline ContactForce contact_force(const double *dx, double rsq, const double *du, double d,
+                                  double kn, double kt, double fmax, double *xi, bool update)
+{
+  ContactForce c{{0.0, 0.0, 0.0}, 0.0, 0.0, false};
+  const double r = std::sqrt(rsq);
+  const double fn = kn * (d - r) / r;
+  double len_old = 0.0;
+  if (update) {
+    const double len2 = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2];
+    len_old = std::sqrt(len2);
+    const double xn = (xi[0] * dx[0] + xi[1] * dx[1] + xi[2] * dx[2]) / rsq;
+    for (int a = 0; a < 3; a++) xi[a] -= xn * dx[a];
+    const double left2 = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2];
+    if (left2 > 0.0) {
+      const double keep = std::sqrt(len2 / left2);
+      for (int a = 0; a < 3; a++) xi[a] *= keep;
+    }
+    const double un = (du[0] * dx[0] + du[1] * dx[1] + du[2] * dx[2]) / rsq;
+    for (int a = 0; a < 3; a++) xi[a] += du[a] - un * dx[a];
+  }
+  const double trial2 = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2];
+  const double xmax = fmax / kt;
+  double scale = 1.0;
+  if (trial2 > xmax * xmax) {
+    c.slip = true;
+    const double trial = std::sqrt(trial2);
+    scale = xmax / trial;
+    if (update) {
+      c.heat = 0.5 * kt * (len_old + xmax) * (trial - xmax);
+      for (int a = 0; a < 3; a++) xi[a] *= scale;
+      scale = 1.0;
+    }
+  }
+  // (after a setup's cap the spring stores more than it pushes with: the next step's return
+  // books the excess as heat)
+  const double stored2 = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2];
+  for (int a = 0; a < 3; a++) c.f[a] = fn * dx[a] - kt * scale * xi[a];
+  c.energy = 0.5 * kn * (d - r) * (d - r) + 0.5 * kt * stored2;
+  return c;
+}
+
+// the heat of a contact that opens (r >= d): the stick spring's stored energy, released
+inline double contact_release(double kt, double *xi)
+{
+  const double q = 0.5 * kt * (xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2]);
+  xi[0] = xi[1] = xi[2] = 0.0;
+  return q;
 }
 
 }    // namespace TriboSPH

@@ -186,9 +186,15 @@ bool TriboSPH::PropertyFixes::release(LAMMPS *lmp, Fix *owner)
   // note in the log.  No note while LAMMPS deletes everything: with update gone (its
   // destructor), or with the owner's style unregistered (plugin_clear, which unloads the
   // plugins first, erases a style before it deletes the style's fixes).
+  const bool teardown = !lmp->update;
+  const bool unloading = !teardown && !lmp->modify->fix_map->count(owner->style);
+  return release(lmp, std::string("Fix ") + owner->style, unloading);
+}
+
+bool TriboSPH::PropertyFixes::release(LAMMPS *lmp, const std::string &style, bool unloading)
+{
   Modify *modify = lmp->modify;
   const bool teardown = !lmp->update;
-  const bool unloading = !teardown && !modify->fix_map->count(owner->style);
   bool reader = false;
   if (!teardown)
     for (auto *c : modify->get_compute_list())
@@ -199,9 +205,9 @@ bool TriboSPH::PropertyFixes::release(LAMMPS *lmp, Fix *owner)
     if (reader) {
       kept = true;
       if (!unloading && lmp->comm->me == 0)
-        utils::logmesg(lmp, "Fix {}: fix {} (its per-atom properties) stays defined, since a "
+        utils::logmesg(lmp, "{}: fix {} (its per-atom properties) stays defined, since a "
                             "compute property/atom may read them; unfix it once none does\n",
-                       owner->style, fixid);
+                       style, fixid);
     } else {
       modify->delete_fix(fixid);
     }

@@ -81,6 +81,9 @@ namespace TriboSPH {
     // instead (while a compute property/atom exists, which could read them: see the .cpp).
     // A fix of the owner's ID defined again adopts kept fixes as declared ones: they stay.
     bool release(LAMMPS *lmp, Fix *owner);
+    // the same for a style that is not a fix: its name for the log, and whether its style
+    // is being unregistered
+    bool release(LAMMPS *lmp, const std::string &style, bool unloading);
 
    private:
     std::vector<std::string> created;

@@ -18,6 +18,7 @@
 #include "fix_tribo_heat.h"
 #include "fix_tribo_pt.h"
 #include "fix_tribo_sph.h"
+#include "pair_tribo_contact.h"
 #include "pair_tribo_interface.h"
 #include "pair_tribo_sph.h"
 #ifdef TRIBO_SPH_OPENMP
@@ -128,6 +129,8 @@ extern "C" void lammpsplugin_init(void *lmpptr, void *handle, void *regfunc)
 #endif
   add("pair", "tribo/interface", "anisotropic interface springs with friction heat",
       (void *) &pair_creator<PairTriboInterface>);
+  add("pair", "tribo/contact", "stick-slip contact of solid bodies with slip heat",
+      (void *) &pair_creator<PairTriboContact>);
   add("fix", "tribo/sph", "second-order integrator of x, v, density, energy and stress of SPH solids",
       (void *) &fix_creator<FixTriboSPH>);
   add("fix", "tribo/heat", "temperature of SPH solids with tabulated kappa(T) and Cp(T)",

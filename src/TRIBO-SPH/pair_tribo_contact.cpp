@@ -1,0 +1,633 @@
+/* ----------------------------------------------------------------------
+   TRIBO-SPH: smoothed particle hydrodynamics for sliding friction and friction heat.
+   Distributed under the GNU General Public License version 2, like LAMMPS.
+
+   The contact of two solid bodies, particle pair by particle pair (dx = x_i - x_j, r < d):
+   - normal: U_n = 1/2 kn (d - r)^2, repulsion against interpenetration;
+   - tangential: a stick spring kt on the elastic tangential displacement (its history in
+     fix neigh/history) up to the junction strength tau A; beyond it the pair slips.
+   kn = E A / d and kt = G A / d by default: a prism of cross-section A and length d between
+   the particles' centres, half in each body (E, G the series means of the two materials).
+   tau is given, or the shear yield stress sigma_y / sqrt(3) of the weaker atom of the pair
+   at its plastic strain, rate and temperature.  The slip heat of a step is the stored energy
+   the return to the junction strength takes out, and a contact that opens gives its stored
+   tangential energy up as heat: >= 0 in every pair and step.  The fraction f of it goes to
+   the atom of the lower type of the pair, 1 - f to the other.
+------------------------------------------------------------------------- */
+
+#include "pair_tribo_contact.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "fix_neigh_history.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "tribo_sph_contact.h"
+#include "tribo_sph_dispatch.h"
+#include "update.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using TriboSPH::atom_mass;
+
+static constexpr char ATOM_PROPS[] = "d_tribo_qslip d_tribo_ncontact ghost no";
+// the history of a pair: the stick displacement xi and dx = x_i - x_j at the last step (the
+// exact relative displacement of a step is their change: no velocities needed)
+static constexpr int NHISTORY = 6;
+
+/* ---------------------------------------------------------------------- */
+
+PairTriboContact::PairTriboContact(LAMMPS *lmp) :
+    Pair(lmp), conduction_flag(0), dist(nullptr), area(nullptr), kn_set(nullptr),
+    kt_set(nullptr), tau_set(nullptr), part(nullptr), kn(nullptr), kt(nullptr), cut(nullptr),
+    cond_on(0), fix_sph(nullptr), fix_history(nullptr), iqslip(-1), incontact(-1)
+{
+  restartinfo = 1;
+  writedata = 1;
+  // the tangential springs are not pairwise functions of the positions
+  no_virial_fdotr_compute = 1;
+  // (the default transfer, the partner's history negated: xi is x_i - x_j's)
+  nondefault_history_transfer = 0;
+  // fix neigh/history keeps the history of every pair of the list, not only of the pairs a
+  // finite-size list marks as touching (this list does not mark them)
+  beyond_contact = 1;
+  comm_reverse = 2;
+  // compute pair tribo/contact: [1] slip heat power, [2] slip heat so far, [3] touching
+  // pairs, [4] pairs at the junction strength
+  nextra = 4;
+  pvector = new double[nextra];
+  single_extra = 0;
+  if (modify->get_fix_by_id(HISTORY_ID) || modify->get_fix_by_id(dummy_id()))
+    error->all(FLERR, "Pair style tribo/contact may be defined once per simulation (its history "
+                      "fix has the fixed ID {})", HISTORY_ID);
+  // a placeholder, so that the history fix keeps this place in the list of fixes
+  modify->add_fix(dummy_id() + " all DUMMY");
+  props.ensure(lmp, "Pair style tribo/contact", ATOM_ID, {ATOM_PROPS});
+  find_atom_props();
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairTriboContact::~PairTriboContact()
+{
+  if (copymode) return;
+  if (fix_sph) fix_sph->detach(this);
+  delete[] pvector;
+  // (none while LAMMPS deletes everything: modify deletes its fixes itself)
+  if (lmp->update) {
+    for (const auto &id : {std::string(HISTORY_ID), dummy_id()})
+      if (modify->get_fix_by_id(id)) modify->delete_fix(id);
+    props.release(lmp, "Pair style tribo/contact", !force->pair_map->count("tribo/contact"));
+  }
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(dist);
+    memory->destroy(area);
+    memory->destroy(kn_set);
+    memory->destroy(kt_set);
+    memory->destroy(tau_set);
+    memory->destroy(part);
+    memory->destroy(kn);
+    memory->destroy(kt);
+    memory->destroy(cut);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairTriboContact::allocate()
+{
+  allocated = 1;
+  const int np1 = atom->ntypes + 1;
+  memory->create(setflag, np1, np1, "pair:setflag");
+  for (int i = 1; i < np1; i++)
+    for (int j = i; j < np1; j++) setflag[i][j] = 0;
+  memory->create(cutsq, np1, np1, "pair:cutsq");
+  memory->create(dist, np1, np1, "pair:dist");
+  memory->create(area, np1, np1, "pair:area");
+  memory->create(kn_set, np1, np1, "pair:kn_set");
+  memory->create(kt_set, np1, np1, "pair:kt_set");
+  memory->create(tau_set, np1, np1, "pair:tau_set");
+  memory->create(part, np1, np1, "pair:part");
+  memory->create(kn, np1, np1, "pair:kn");
+  memory->create(kt, np1, np1, "pair:kt");
+  memory->create(cut, np1, np1, "pair:cut");
+}
+
+void PairTriboContact::find_atom_props()
+{
+  iqslip = TriboSPH::custom_index(lmp, "tribo_qslip", 0);
+  incontact = TriboSPH::custom_index(lmp, "tribo_ncontact", 0);
+}
+
+/* ----------------------------------------------------------------------
+   pair_style tribo/contact [conduction yes|no]
+------------------------------------------------------------------------- */
+
+void PairTriboContact::settings(int narg, char **arg)
+{
+  conduction_flag = 0;
+  int iarg = 0;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "conduction") == 0) {
+      if (iarg + 2 > narg)
+        utils::missing_cmd_args(FLERR, "pair_style tribo/contact conduction", error);
+      conduction_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else
+      error->all(FLERR, "Unknown pair style tribo/contact keyword '{}'", arg[iarg]);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J d A [kn K|auto] [kt K|auto] [tau TAU|yield] [partition f]
+------------------------------------------------------------------------- */
+
+void PairTriboContact::coeff(int narg, char **arg)
+{
+  if (narg < 4)
+    error->all(FLERR, "Pair coeff tribo/contact takes 'I J d A [kn K|auto] [kt K|auto] "
+                      "[tau TAU|yield] [partition f]', got {} arguments", narg);
+  if (!allocated) allocate();
+
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+  const double d_one = utils::numeric(FLERR, arg[2], false, lmp);
+  const double a_one = utils::numeric(FLERR, arg[3], false, lmp);
+  if (!(d_one > 0.0) || !std::isfinite(d_one))
+    error->all(FLERR, "Pair coeff tribo/contact contact distance d must be > 0 (length), got {}",
+               d_one);
+  if (!(a_one > 0.0) || !std::isfinite(a_one))
+    error->all(FLERR, "Pair coeff tribo/contact area A of a particle pair must be > 0 (area; "
+                      "a^2 on a lattice of spacing a), got {}", a_one);
+  double kn_one = AUTO, kt_one = AUTO, tau_one = AUTO, part_one = 0.5;
+  // a stiffness or tau: a positive number, or the word that makes it automatic
+  auto value_or = [&](const char *key, const char *word, const char *what, int iarg) {
+    if (strcmp(arg[iarg], word) == 0) return (double) AUTO;
+    const double v = utils::numeric(FLERR, arg[iarg], false, lmp);
+    if (!(v > 0.0) || !std::isfinite(v))
+      error->all(FLERR, "Pair coeff tribo/contact {} must be > 0 ({}) or '{}', got {}", key, what,
+                 word, arg[iarg]);
+    return v;
+  };
+  int iarg = 4;
+  while (iarg < narg) {
+    if (iarg + 2 > narg)
+      utils::missing_cmd_args(FLERR, std::string("pair_coeff tribo/contact ") + arg[iarg], error);
+    if (strcmp(arg[iarg], "kn") == 0)
+      kn_one = value_or("kn", "auto", "force/length", iarg + 1);
+    else if (strcmp(arg[iarg], "kt") == 0)
+      kt_one = value_or("kt", "auto", "force/length", iarg + 1);
+    else if (strcmp(arg[iarg], "tau") == 0)
+      tau_one = value_or("tau", "yield", "pressure", iarg + 1);
+    else if (strcmp(arg[iarg], "partition") == 0) {
+      part_one = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(part_one >= 0.0 && part_one <= 1.0))
+        error->all(FLERR, "Pair coeff tribo/contact partition f (the share of the slip heat "
+                          "that goes to the atom of the lower type) must be in [0, 1], got {}",
+                   arg[iarg + 1]);
+    } else
+      error->all(FLERR, "Unknown pair coeff tribo/contact keyword '{}'", arg[iarg]);
+    iarg += 2;
+  }
+
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++)
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      if (i == j && part_one != 0.5)
+        error->all(FLERR, "Pair coeff tribo/contact {} {}: a partition of the slip heat other than "
+                          "0.5 needs two different types (it is the share of the lower type)", i, j);
+      dist[i][j] = d_one;
+      area[i][j] = a_one;
+      kn_set[i][j] = kn_one;
+      kt_set[i][j] = kt_one;
+      tau_set[i][j] = tau_one;
+      // the share of the atom of type i <= j (pair_coeff puts the lower type first)
+      part[i][j] = part_one;
+      setflag[i][j] = 1;
+      count++;
+    }
+  if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients (tribo/contact)");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairTriboContact::init_style()
+{
+  fix_sph = FixTriboSPH::find(lmp);
+  cond_on = conduction_flag;
+  if (cond_on && !fix_sph)
+    error->all(FLERR, "Pair style tribo/contact conduction yes needs pair style tribo/sph, "
+                      "fix tribo/sph and fix tribo/heat");
+  if (fix_sph) {
+    fix_sph->attach(this);
+    fix_sph->set_contact_conduction(this, cond_on != 0);
+  }
+  neighbor->add_request(this, NeighConst::REQ_HISTORY);
+
+  // the history fix takes the placeholder's place at the first run; a history fix that is
+  // gone (an unfix) would lose every stick displacement: that is an error, not a fresh start
+  Fix *placed = modify->get_fix_by_id(HISTORY_ID);
+  if (!placed && modify->get_fix_by_id(dummy_id()))
+    placed = modify->replace_fix(dummy_id().c_str(),
+                                 fmt::format("{} all NEIGH_HISTORY {}", HISTORY_ID, NHISTORY), 1);
+  if (!placed)
+    error->all(FLERR, "Pair style tribo/contact: its history fix {} was deleted (unfix), and "
+                      "with it the stick displacements of the contacts; define the pair style "
+                      "again to start without them", HISTORY_ID);
+  fix_history = dynamic_cast<FixNeighHistory *>(placed);
+  if (!fix_history)
+    error->all(FLERR, "Pair style tribo/contact: fix {} is a fix {}, not its history fix",
+               HISTORY_ID, placed->style);
+  fix_history->pair = this;
+  if (!modify->get_fix_by_id(ATOM_ID))
+    error->all(FLERR, "Pair style tribo/contact: its per-atom fix {} (d_tribo_qslip, "
+                      "d_tribo_ncontact) was deleted; define the pair style again", ATOM_ID);
+  find_atom_props();
+}
+
+/* ----------------------------------------------------------------------
+   Young's or the shear modulus of a type, from the material pair tribo/sph handed the hub
+------------------------------------------------------------------------- */
+
+double PairTriboContact::elastic_modulus(int type, bool shear) const
+{
+  const auto &m = fix_sph->materials();
+  const double k = m.bulk[type], g = m.shear[type];
+  return shear ? g : 9.0 * k * g / (3.0 * k + g);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairTriboContact::init_one(int i, int j)
+{
+  if (setflag[i][j] == 0)
+    error->all(FLERR, "Pair style tribo/contact: coefficients for types {} {} are not set (no "
+                      "mixing: the contact exists only where you ask for it)", i, j);
+  const bool auto_k = kn_set[i][j] == AUTO || kt_set[i][j] == AUTO;
+  const bool with_material = fix_sph && fix_sph->has_material(i) && fix_sph->has_material(j);
+  if (auto_k && !with_material)
+    error->all(FLERR, "Pair style tribo/contact types {} {}: kn and kt from the material need "
+                      "pair style tribo/sph with coefficients for both types and fix tribo/sph; "
+                      "else give 'kn K kt K'", i, j);
+  // a prism of cross-section A and length d, half in each body: the series mean of E (or G)
+  auto series = [&](bool shear) {
+    const double ei = elastic_modulus(i, shear), ej = elastic_modulus(j, shear);
+    return 2.0 * ei * ej / (ei + ej) * area[i][j] / dist[i][j];
+  };
+  kn[i][j] = (kn_set[i][j] == AUTO) ? series(false) : kn_set[i][j];
+  kt[i][j] = (kt_set[i][j] == AUTO) ? series(true) : kt_set[i][j];
+  if (tau_set[i][j] == AUTO) {
+    const bool plastic = with_material && (fix_sph->materials().model[i].plastic() ||
+                                           fix_sph->materials().model[j].plastic());
+    if (!plastic)
+      error->all(FLERR, "Pair style tribo/contact types {} {}: tau yield is the shear yield "
+                        "stress of a plastic type, and neither is plastic (pair_coeff "
+                        "tribo/sph ... plastic); give 'tau TAU' (pressure)", i, j);
+  }
+  cut[i][j] = dist[i][j];
+  if (cond_on && fix_sph->has_materials()) {
+    const double hmax = MAX(fix_sph->hlimit(i), fix_sph->hlimit(j));
+    cut[i][j] = MAX(cut[i][j], fix_sph->kernel_cutoff() * hmax);
+  }
+  for (double **c : {dist, area, kn_set, kt_set, tau_set, kn, kt, cut}) c[j][i] = c[i][j];
+  part[j][i] = 1.0 - part[i][j];
+  return cut[i][j];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairTriboContact::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  const int nall = atom->nlocal + atom->nghost;
+  const int nzero = force->newton_pair ? nall : atom->nlocal;
+  double *qslip = atom->dvector[iqslip];
+  double *ncontact = atom->dvector[incontact];
+  std::fill(qslip, qslip + nzero, 0.0);
+  std::fill(ncontact, ncontact + nzero, 0.0);
+
+  bool yield = false;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++)
+      if (setflag[i][j] && tau_set[i][j] == AUTO) yield = true;
+  const int key = (((evflag ? 1 : 0) * 2 + (force->newton_pair ? 1 : 0)) * 2 + (yield ? 1 : 0)) *
+          2 + (cond_on ? 1 : 0);
+  double mine[3] = {0.0, 0.0, 0.0};    // slip heat power, touching and slipping pairs owned here
+  TriboSPH::dispatch<16>(key, [&](auto k) {
+    constexpr int K = decltype(k)::value;
+    eval<K / 8, (K / 4) % 2, (K / 2) % 2, K % 2>(mine);
+  });
+  if (force->newton_pair) comm->reverse_comm(this);
+  if (fix_sph) {
+    double *q = fix_sph->heat_power();
+    for (int i = 0; i < atom->nlocal; i++) q[i] += qslip[i];
+  }
+
+  double all;
+  MPI_Allreduce(mine, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  qtotal.add(all, update->dt, update->setupflag);
+  pvector[0] = mine[0];
+  pvector[1] = (comm->me == 0) ? qtotal.total : 0.0;
+  pvector[2] = mine[1];
+  pvector[3] = mine[2];
+}
+
+/* ----------------------------------------------------------------------
+   adds to sums the slip heat power of the pairs owned here and their numbers touching and
+   at the junction strength; the slip heat and contact conduction go to d_tribo_qslip
+   (conduction is not slip heat: it goes there too, as the heat power across the contact,
+   but not into the sums)
+------------------------------------------------------------------------- */
+
+template <int EVFLAG, int NEWTON, int TAU, int COND>
+void PairTriboContact::eval(double *sums)
+{
+  double **x = atom->x;
+  double **f = atom->f;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  int **firsttouch = fix_history->firstflag;
+  double **firstxi = fix_history->firstvalue;
+  double *qslip = atom->dvector[iqslip];
+  double *ncontact = atom->dvector[incontact];
+  const double *temp = atom->temperature;
+  const double *rho = COND ? fix_sph->density() : nullptr;
+  const double *kappa = COND ? fix_sph->conductivity() : nullptr;
+  const double *hlen = COND ? fix_sph->smoothing_length() : nullptr;
+  const double kcut = COND ? fix_sph->kernel_cutoff() : 0.0;
+  const double eps = COND ? fix_sph->regulariser() : 0.0;
+  const double *epsp = TAU ? fix_sph->plastic_strain() : nullptr;
+  const double *epsr = TAU ? fix_sph->plastic_strain_rate() : nullptr;
+  const TriboSPH::Materials *mat = TAU ? &fix_sph->materials() : nullptr;
+  // the stick displacements grow only in a time step (not at a setup or in a minimization)
+  const bool update_xi = !update->setupflag && update->whichflag == 1;
+  const double inv_dt = 1.0 / update->dt;
+  const double inv_sqrt3 = 1.0 / std::sqrt(3.0);
+  // the shear yield stress of atom i, or 1e300 for a type that does not yield
+  auto shear_yield = [&](int i) {
+    const auto &tm = mat->model[type[i]];
+    if (!tm.plastic()) return 1.0e300;
+    const double t = temp ? temp[i] : tm.tref;
+    return TriboSPH::yield_stress(tm.yield, epsp[i], epsr[i], t, tm.tref) * inv_sqrt3;
+  };
+  double power = 0.0, touching = 0.0, slipping = 0.0;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    int *touch = firsttouch[i];
+    double *allxi = firstxi[i];
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const int jtype = type[j];
+      double *xi = &allxi[NHISTORY * jj];
+      const double dx[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+      const double rsq = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+      const bool jown = NEWTON || j < nlocal;
+      const double share = jown ? 1.0 : 0.5;
+      const double d = dist[itype][jtype];
+      double q = 0.0;
+
+      if (rsq < d * d && rsq > 0.0) {
+        // a contact that starts in this step starts unstrained
+        double *dxlast = xi + 3;
+        const double du[3] = {touch[jj] ? dx[0] - dxlast[0] : 0.0,
+                              touch[jj] ? dx[1] - dxlast[1] : 0.0,
+                              touch[jj] ? dx[2] - dxlast[2] : 0.0};
+        double tau = tau_set[itype][jtype];
+        if (TAU && tau == AUTO) tau = MIN(shear_yield(i), shear_yield(j));
+        const auto c = TriboSPH::contact_force(dx, rsq, du, d, kn[itype][jtype],
+                                               kt[itype][jtype], tau * area[itype][jtype], xi,
+                                               update_xi);
+        // (at a setup too: the reference of the next step's displacement)
+        touch[jj] = 1;
+        for (int a = 0; a < 3; a++) dxlast[a] = dx[a];
+        f[i][0] += c.f[0];
+        f[i][1] += c.f[1];
+        f[i][2] += c.f[2];
+        ncontact[i] += 1.0;
+        if (jown) {
+          f[j][0] -= c.f[0];
+          f[j][1] -= c.f[1];
+          f[j][2] -= c.f[2];
+          ncontact[j] += 1.0;
+        }
+        q = c.heat;
+        touching += share;
+        if (c.slip) slipping += share;
+        if (EVFLAG)
+          ev_tally_xyz(i, j, nlocal, NEWTON, c.energy, 0.0, c.f[0], c.f[1], c.f[2], dx[0], dx[1],
+                       dx[2]);
+      } else if (touch[jj]) {
+        // an opening contact gives up its stored tangential energy (a setup keeps it)
+        if (update_xi) {
+          q = TriboSPH::contact_release(kt[itype][jtype], xi);
+          touch[jj] = 0;
+        }
+      }
+      if (q > 0.0) {
+        const double p = q * inv_dt;
+        qslip[i] += part[itype][jtype] * p;
+        if (jown) qslip[j] += part[jtype][itype] * p;
+        power += share * p;
+      }
+
+      if (COND) {
+        const double hij = 0.5 * (hlen[i] + hlen[j]);
+        const double qc = TriboSPH::contact_conduction(
+            rsq, hij, kcut, eps, atom_mass(atom, i), atom_mass(atom, j), kappa[i], kappa[j],
+            temp[i], temp[j], rho[i], rho[j]);
+        qslip[i] += qc;
+        if (jown) qslip[j] -= qc;
+      }
+    }
+  }
+  sums[0] += power;
+  sums[1] += touching;
+  sums[2] += slipping;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int PairTriboContact::pack_reverse_comm(int n, int first, double *buf)
+{
+  const double *qslip = atom->dvector[iqslip];
+  const double *ncontact = atom->dvector[incontact];
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    buf[m++] = qslip[i];
+    buf[m++] = ncontact[i];
+  }
+  return m;
+}
+
+void PairTriboContact::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  double *qslip = atom->dvector[iqslip];
+  double *ncontact = atom->dvector[incontact];
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    qslip[list[k]] += buf[m++];
+    ncontact[list[k]] += buf[m++];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+static constexpr int NCOEFF = 6;
+
+void PairTriboContact::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      fwrite(&setflag[i][j], sizeof(int), 1, fp);
+      if (setflag[i][j]) {
+        const double c[NCOEFF] = {dist[i][j],    area[i][j],    kn_set[i][j],
+                                  kt_set[i][j],  tau_set[i][j], part[i][j]};
+        fwrite(c, sizeof(double), NCOEFF, fp);
+      }
+    }
+}
+
+void PairTriboContact::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  allocate();
+  const int me = comm->me;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      if (!setflag[i][j]) continue;
+      double c[NCOEFF];
+      if (me == 0) utils::sfread(FLERR, c, sizeof(double), NCOEFF, fp, nullptr, error);
+      MPI_Bcast(c, NCOEFF, MPI_DOUBLE, 0, world);
+      dist[i][j] = c[0];
+      area[i][j] = c[1];
+      kn_set[i][j] = c[2];
+      kt_set[i][j] = c[3];
+      tau_set[i][j] = c[4];
+      part[i][j] = c[5];
+    }
+}
+
+// settings and the slip-heat account, so that a continued run keeps counting
+void PairTriboContact::write_restart_settings(FILE *fp)
+{
+  fwrite(&conduction_flag, sizeof(int), 1, fp);
+  double account[3];
+  qtotal.pack(account);
+  fwrite(account, sizeof(double), 3, fp);
+}
+
+void PairTriboContact::read_restart_settings(FILE *fp)
+{
+  double account[3] = {0.0, 0.0, 0.0};
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &conduction_flag, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, account, sizeof(double), 3, fp, nullptr, error);
+  }
+  MPI_Bcast(&conduction_flag, 1, MPI_INT, 0, world);
+  MPI_Bcast(account, 3, MPI_DOUBLE, 0, world);
+  qtotal.unpack(account);
+}
+
+/* ----------------------------------------------------------------------
+   the pair_coeff arguments, automatic values by their words
+------------------------------------------------------------------------- */
+
+static std::string coeff_words(double d, double a, double kn, double kt, double tau, double f)
+{
+  auto word = [](double v, const char *w) {
+    return (v == PairTriboContact::AUTO) ? std::string(w) : fmt::format("{:.15g}", v);
+  };
+  return fmt::format("{:.15g} {:.15g} kn {} kt {} tau {} partition {:.15g}", d, a,
+                     word(kn, "auto"), word(kt, "auto"), word(tau, "yield"), f);
+}
+
+void PairTriboContact::write_data(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    if (setflag[i][i])
+      fprintf(fp, "%d %s\n", i,
+              coeff_words(dist[i][i], area[i][i], kn_set[i][i], kt_set[i][i], tau_set[i][i],
+                          part[i][i]).c_str());
+}
+
+void PairTriboContact::write_data_all(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++)
+      if (setflag[i][j])
+        fprintf(fp, "%d %d %s\n", i, j,
+                coeff_words(dist[i][j], area[i][j], kn_set[i][j], kt_set[i][j], tau_set[i][j],
+                            part[i][j]).c_str());
+}
+
+/* ----------------------------------------------------------------------
+   the normal part of the contact of types itype, jtype at distance r (the tangential part
+   has a history, which a pair of positions does not give): U_n, and fforce = F.r / r^2
+------------------------------------------------------------------------- */
+
+double PairTriboContact::single(int /*i*/, int /*j*/, int itype, int jtype, double rsq,
+                                double /*factor_coul*/, double /*factor_lj*/, double &fforce)
+{
+  const double d = dist[itype][jtype];
+  fforce = 0.0;
+  if (!(rsq < d * d && rsq > 0.0)) return 0.0;
+  const double r = sqrt(rsq);
+  fforce = kn[itype][jtype] * (d - r) / r;
+  return 0.5 * kn[itype][jtype] * (d - r) * (d - r);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void *PairTriboContact::extract(const char *name, int &dim)
+{
+  dim = 2;
+  if (strcmp(name, "d") == 0) return (void *) dist;
+  if (strcmp(name, "area") == 0) return (void *) area;
+  if (strcmp(name, "kn") == 0) return (void *) kn;
+  if (strcmp(name, "kt") == 0) return (void *) kt;
+  if (strcmp(name, "partition") == 0) return (void *) part;
+  dim = 0;
+  if (strcmp(name, "slip_heat") == 0) return (void *) &qtotal.total;
+  return nullptr;
+}
+
+/* ----------------------------------------------------------------------
+   per local atom, from the last force evaluation: the heat power across the contact (slip
+   heat and contact conduction) and the number of touching pairs
+------------------------------------------------------------------------- */
+
+void *PairTriboContact::extract_peratom(const char *name, int &ncol)
+{
+  ncol = 0;
+  if (strcmp(name, "contact_heat") == 0) return (void *) atom->dvector[iqslip];
+  if (strcmp(name, "contacts") == 0) return (void *) atom->dvector[incontact];
+  return nullptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairTriboContact::memory_usage()
+{
+  return Pair::memory_usage();
+}

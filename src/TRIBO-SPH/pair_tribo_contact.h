@@ -1,0 +1,79 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   TRIBO-SPH: smoothed particle hydrodynamics for sliding friction and friction heat.
+   Distributed under the GNU General Public License version 2, like LAMMPS.
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(tribo/contact,PairTriboContact);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_TRIBO_CONTACT_H
+#define LMP_PAIR_TRIBO_CONTACT_H
+
+#include "fix_tribo_sph.h"
+#include "pair.h"
+#include "tribo_sph_util.h"
+
+namespace LAMMPS_NS {
+
+// The contact of two bodies: repulsion against interpenetration and a stick-slip junction
+// of strength tau A per particle pair, whose tangential history fix neigh/history keeps.
+// The slip heat goes to fix tribo/sph where there is one; the yield stress and the material
+// of the automatic stiffnesses are the hub's.
+class PairTriboContact : public Pair, public TriboSPH::HubClient {
+ public:
+  PairTriboContact(class LAMMPS *);
+  ~PairTriboContact() override;
+
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  void write_data(FILE *) override;
+  void write_data_all(FILE *) override;
+  double single(int, int, int, int, double, double, double, double &) override;
+  void *extract(const char *, int &) override;
+  void *extract_peratom(const char *, int &) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+  double memory_usage() override;
+
+  void release_hub() override { fix_sph = nullptr; }
+
+  // the fixed IDs of the fixes this style makes (one tribo/contact per LAMMPS instance)
+  static constexpr const char *HISTORY_ID = "TRIBO_CONTACT_HISTORY";
+  static constexpr const char *ATOM_ID = "TRIBO_CONTACT_ATOM";
+  static constexpr int AUTO = -1;    // a stiffness from the material, tau from the yield stress
+  // the placeholder of the history fix until the first run
+  static std::string dummy_id() { return std::string(HISTORY_ID) + "_DUMMY"; }
+
+ protected:
+  int conduction_flag;
+  double **dist, **area, **kn_set, **kt_set, **tau_set, **part;    // as pair_coeff gave them
+  double **kn, **kt;                                               // as init_one set them
+  double **cut;
+
+  TriboSPH::RunningTotal qtotal;    // slip heat so far (all ranks)
+  int cond_on;
+  FixTriboSPH *fix_sph;
+  class FixNeighHistory *fix_history;
+  TriboSPH::PropertyFixes props;
+  int iqslip, incontact;    // d_tribo_qslip (slip heat power), d_tribo_ncontact (touching pairs)
+
+  void allocate();
+  void find_atom_props();
+  double elastic_modulus(int type, bool shear) const;
+  template <int EVFLAG, int NEWTON, int TAU, int COND> void eval(double *);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,454 @@
+// Pair tribo/contact: the contact law by hand and its history.
+// - The law alone (contact_force, contact_release): the normal force and energy against their
+//   closed forms; stick below tau A, slip at it; on a straight path the work of the
+//   trapezoidal rule equals the stored energy plus the slip heat to round-off (an
+//   independent account: the work is summed from the forces, the heat comes from the
+//   return); the heat is >= 0 and |F_t| <= tau A on a random path in 3-D.
+// - In LAMMPS, two atoms: the normal force by hand, the stiffnesses from the material, the
+//   tangential force against the tangential displacement accumulated by hand from the
+//   positions, the slip at tau A, the heat of each step and its partition.
+// - A slider row over a substrate moved by fix move: its forces are the same whether the
+//   neighbour list is rebuilt at every step or never, across a restart (bit for bit on one
+//   rank) and, on 2 ranks, with atoms migrating, as on one rank (to round-off).
+// - Bad input.
+// Bookkeeping checks (they hold by construction): the running total against the sum of the
+// steps' heat, the partition of the per-atom heat.
+
+#include "tribo_test.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "fix.h"
+#include "force.h"
+#include "input.h"
+#include "modify.h"
+#include "pair.h"
+#include "tribo_sph_contact.h"
+#include "update.h"
+#include "variable.h"
+
+#include <cmath>
+#include <map>
+#include <random>
+
+using namespace TriboTest;
+using LAMMPS_NS::TriboSPH::contact_force;
+using LAMMPS_NS::TriboSPH::contact_release;
+
+namespace {
+
+TEST(ContactLaw, NormalForceAndEnergy)
+{
+  const double dx[3] = {0.0, 0.0, 0.9}, du[3] = {0.0, 0.0, 0.0};
+  double xi[3] = {0.0, 0.0, 0.0};
+  const auto c = contact_force(dx, 0.81, du, 1.0, 100.0, 40.0, 2.0, xi, true);
+  EXPECT_DOUBLE_EQ(c.f[2], 100.0 * 0.1);
+  EXPECT_EQ(c.f[0], 0.0);
+  EXPECT_DOUBLE_EQ(c.energy, 0.5 * 100.0 * 0.01);
+  EXPECT_EQ(c.heat, 0.0);
+  EXPECT_FALSE(c.slip);
+}
+
+TEST(ContactLaw, SticksBelowTheStrengthAndSlipsAtIt)
+{
+  const double dx[3] = {0.0, 0.0, 1.0}, kt = 40.0, fmax = 2.0;
+  double xi[3] = {0.0, 0.0, 0.0};
+  // 0.02 per step: stick up to xi = fmax / kt = 0.05, then slip
+  const double du[3] = {0.02, 0.0, 0.0};
+  auto c = contact_force(dx, 1.0, du, 1.0, 0.0, kt, fmax, xi, true);
+  EXPECT_DOUBLE_EQ(c.f[0], -kt * 0.02);
+  EXPECT_FALSE(c.slip);
+  c = contact_force(dx, 1.0, du, 1.0, 0.0, kt, fmax, xi, true);
+  EXPECT_DOUBLE_EQ(c.f[0], -kt * 0.04);
+  EXPECT_EQ(c.heat, 0.0);
+  c = contact_force(dx, 1.0, du, 1.0, 0.0, kt, fmax, xi, true);
+  EXPECT_TRUE(c.slip);
+  EXPECT_DOUBLE_EQ(c.f[0], -fmax);
+  EXPECT_DOUBLE_EQ(xi[0], fmax / kt);
+  // by hand: the mean force of the step's start (kt 0.04) and end (fmax) over the slip 0.01
+  EXPECT_NEAR(c.heat, 0.5 * (kt * 0.04 + fmax) * (0.06 - 0.05), 1e-15);
+  c = contact_force(dx, 1.0, du, 1.0, 0.0, kt, fmax, xi, true);
+  EXPECT_NEAR(c.heat, fmax * 0.02, 1e-15) << "steady slip: tau A times the slip";
+  // back: elastic unloading, no heat
+  const double back[3] = {-0.03, 0.0, 0.0};
+  c = contact_force(dx, 1.0, back, 1.0, 0.0, kt, fmax, xi, true);
+  EXPECT_FALSE(c.slip);
+  EXPECT_EQ(c.heat, 0.0);
+  EXPECT_NEAR(c.f[0], -kt * 0.02, 1e-14);
+}
+
+// On a straight path (dx fixed, du along x, back and forth) the work put into the spring by
+// the trapezoidal rule, sum 1/2 (F_n + F_n+1) du, equals the stored energy plus the heat.
+TEST(ContactLaw, TrapezoidalWorkIsStoredEnergyPlusHeat)
+{
+  const double dx[3] = {0.0, 0.0, 1.0}, kt = 40.0, fmax = 2.0;
+  double xi[3] = {0.0, 0.0, 0.0};
+  std::mt19937_64 gen(12345);
+  std::uniform_real_distribution<double> step(-0.012, 0.02);
+  double work = 0.0, heat = 0.0, force = 0.0;
+  int slips = 0;
+  for (int n = 0; n < 2000; n++) {
+    const double du[3] = {step(gen), 0.0, 0.0};
+    const auto c = contact_force(dx, 1.0, du, 1.0, 0.0, kt, fmax, xi, true);
+    const double fnew = -c.f[0];    // the force the spring resists with
+    work += 0.5 * (force + fnew) * du[0];
+    force = fnew;
+    heat += c.heat;
+    slips += c.slip;
+  }
+  const double stored = 0.5 * kt * xi[0] * xi[0];
+  EXPECT_GT(slips, 100);
+  EXPECT_GT(heat, 10.0 * fmax * fmax / kt);
+  EXPECT_NEAR(work, stored + heat, 1e-12 * work);
+}
+
+TEST(ContactLaw, HeatIsNeverNegativeAndTheForceNeverAboveTheStrength)
+{
+  std::mt19937_64 gen(4711);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  const double kt = 40.0, fmax = 2.0;
+  double xi[3] = {0.0, 0.0, 0.0};
+  double dx[3] = {0.1, -0.2, 0.9};
+  for (int n = 0; n < 5000; n++) {
+    double du[3];
+    for (int a = 0; a < 3; a++) du[a] = 0.01 * n01(gen);
+    for (int a = 0; a < 3; a++) dx[a] += du[a];
+    const double rsq = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+    const auto c = contact_force(dx, rsq, du, 2.0, 0.0, kt, fmax, xi, true);
+    ASSERT_GE(c.heat, 0.0) << "step " << n;
+    const double ft = std::sqrt(c.f[0] * c.f[0] + c.f[1] * c.f[1] + c.f[2] * c.f[2]);
+    ASSERT_LE(ft, fmax * (1.0 + 1e-14)) << "step " << n;
+    // the stick displacement lies in the tangent plane
+    const double xn = (xi[0] * dx[0] + xi[1] * dx[1] + xi[2] * dx[2]) / std::sqrt(rsq);
+    ASSERT_NEAR(xn, 0.0, 1e-15);
+  }
+}
+
+TEST(ContactLaw, TurningIntoTheNewTangentPlaneKeepsTheLength)
+{
+  double xi[3] = {0.03, 0.0, 0.0};
+  const double dx[3] = {0.3, 0.0, 1.0}, du[3] = {0.0, 0.0, 0.0};
+  contact_force(dx, 1.09, du, 2.0, 0.0, 40.0, 1e3, xi, true);
+  EXPECT_NEAR(std::sqrt(xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2]), 0.03, 1e-16);
+  EXPECT_NEAR(xi[0] * dx[0] + xi[2] * dx[2], 0.0, 1e-16);
+  // without update nothing moves, and the force is capped at the strength
+  double held[3] = {0.1, 0.0, 0.0};
+  const double flat[3] = {0.0, 0.0, 1.0};
+  const auto c = contact_force(flat, 1.0, du, 2.0, 0.0, 40.0, 2.0, held, false);
+  EXPECT_EQ(held[0], 0.1);
+  EXPECT_DOUBLE_EQ(c.f[0], -2.0);
+  EXPECT_EQ(c.heat, 0.0);
+  EXPECT_DOUBLE_EQ(c.energy, 0.5 * 40.0 * 0.01) << "what the spring stores";
+}
+
+TEST(ContactLaw, AnOpeningContactGivesUpItsStoredEnergy)
+{
+  double xi[3] = {0.01, -0.02, 0.0};
+  EXPECT_DOUBLE_EQ(contact_release(40.0, xi), 0.5 * 40.0 * 5e-4);
+  EXPECT_EQ(xi[0], 0.0);
+  EXPECT_EQ(xi[1], 0.0);
+}
+
+class PairContact : public LammpsTest {
+ protected:
+  double eval(const std::string &expr) { return lmp->input->variable->compute_equal(expr); }
+  double pvec(int n)
+  {
+    double v = lmp->force->pair_match("tribo/contact", 1, 0)->pvector[n];
+    MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    return v;
+  }
+  // two atoms: type 1 at the origin (held: no integrator), type 2 at height z, moved along x
+  // at vx by fix move
+  void pair_of_atoms(double z, double vx, const std::string &coeff)
+  {
+    cmds({"units lj", "atom_style atomic", "atom_modify map array", "boundary f f f",
+          "region b block -5 5 -5 5 -5 5", "create_box 2 b", "create_atoms 1 single 0 0 0",
+          "create_atoms 2 single 0 0 " + std::to_string(z), "mass * 1", "pair_style tribo/contact",
+          "pair_coeff 1 2 " + coeff, "pair_coeff 1 1 1.0 1.0 kn 1 kt 1 tau 1",
+          "pair_coeff 2 2 1.0 1.0 kn 1 kt 1 tau 1", "group mover type 2",
+          "fix m mover move linear " + std::to_string(vx) + " 0 0", "timestep 0.01",
+          "compute p all pair tribo/contact", "thermo_style custom step pe c_p[1]",
+          "run 0 post no"});
+  }
+  // the force on the atom of tag t (all ranks)
+  std::vector<double> force_of(int t)
+  {
+    std::vector<double> f(3, 0.0);
+    const int i = lmp->atom->map(t);
+    if (i >= 0 && i < lmp->atom->nlocal)
+      for (int a = 0; a < 3; a++) f[a] = lmp->atom->f[i][a];
+    MPI_Allreduce(MPI_IN_PLACE, f.data(), 3, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    return f;
+  }
+  double position_of(int t, int a)
+  {
+    double x = 0.0;
+    const int i = lmp->atom->map(t);
+    if (i >= 0 && i < lmp->atom->nlocal) x = lmp->atom->x[i][a];
+    MPI_Allreduce(MPI_IN_PLACE, &x, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    return x;
+  }
+  double atom_value(const char *name, int t)
+  {
+    double v = 0.0;
+    const int i = lmp->atom->map(t);
+    if (i >= 0 && i < lmp->atom->nlocal) v = dvec(name)[i];
+    MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    return v;
+  }
+};
+
+TEST_F(PairContact, NormalForceByHand)
+{
+  pair_of_atoms(0.85, 0.0, "1.0 1.0 kn 100 kt 40 tau 2");
+  EXPECT_NEAR(force_of(2)[2], 100.0 * 0.15, 1e-12);
+  EXPECT_NEAR(force_of(1)[2], -100.0 * 0.15, 1e-12);
+  // thermo normalises by the 2 atoms (units lj)
+  EXPECT_NEAR(2.0 * eval("pe"), 0.5 * 100.0 * 0.15 * 0.15, 1e-12);
+  EXPECT_EQ(pvec(2), 1.0) << "one touching pair";
+}
+
+// kn = E A / d and kt = G A / d with the series mean of the two materials
+TEST_F(PairContact, StiffnessesFromTheMaterial)
+{
+  cmds({"units micro", "atom_style atomic", "atom_modify map array", "boundary f f f",
+        "region b block -5 5 -5 5 -5 5", "create_box 2 b", "create_atoms 1 single 0 0 0",
+        "create_atoms 2 single 0 0 0.9", "mass * 1", "comm_modify vel yes",
+        "pair_style hybrid/overlay tribo/sph tribo/contact",
+        "pair_coeff 1 1 tribo/sph 7.87 1.662e8 8.147e7",
+        "pair_coeff 2 2 tribo/sph 2.70 7.6e7 2.6e7",
+        "pair_coeff 1 2 tribo/contact 1.0 0.25 tau 1e5",
+        "fix hub all tribo/sph", "run 0 post no"});
+  int dim;
+  auto *pair = lmp->force->pair_match("tribo/contact", 1, 0);
+  auto **kn = (double **) pair->extract("kn", dim);
+  auto **kt = (double **) pair->extract("kt", dim);
+  auto young = [](double k, double g) { return 9.0 * k * g / (3.0 * k + g); };
+  const double e1 = young(1.662e8, 8.147e7), e2 = young(7.6e7, 2.6e7);
+  EXPECT_NEAR(kn[1][2], 2.0 * e1 * e2 / (e1 + e2) * 0.25, 1e-9 * kn[1][2]);
+  EXPECT_NEAR(kt[1][2], 2.0 * 8.147e7 * 2.6e7 / (8.147e7 + 2.6e7) * 0.25, 1e-9 * kt[1][2]);
+  EXPECT_EQ(kn[2][1], kn[1][2]);
+}
+
+// the mover slides over the held atom: the tangential force follows the tangential
+// displacement accumulated by hand from the positions (2-D: the stick displacement lies on
+// the tangent of the x-z plane, its length the sum of the steps' tangential parts) up to
+// tau A, then stays there; the heat of each step and its partition by hand
+TEST_F(PairContact, StickThenSlipAtTauAWithTheHeatByHand)
+{
+  const double kt = 40.0, tau = 0.5, area = 2.0, f = 0.3, z = 0.9;
+  pair_of_atoms(z, 0.1, "1.0 2.0 kn 100 kt 40 tau 0.5 partition 0.3");
+  const double xmax = tau * area / kt;
+  double s = 0.0, dxl[3] = {-position_of(2, 0), 0.0, -z};
+  int slipped = 0;
+  for (int n = 0; n < 60; n++) {
+    cmd("run 1 pre no post no");
+    // dx = x_1 - x_2
+    const double dx[3] = {-position_of(2, 0), 0.0, -z};
+    const double rsq = dx[0] * dx[0] + dx[2] * dx[2];
+    const double du[3] = {dx[0] - dxl[0], 0.0, dx[2] - dxl[2]};
+    const double un = (du[0] * dx[0] + du[2] * dx[2]) / rsq;
+    const double ut = std::hypot(du[0] - un * dx[0], du[2] - un * dx[2]);
+    const double trial = s + ut;
+    double heat = 0.0;
+    if (trial > xmax) {
+      heat = 0.5 * kt * (s + xmax) * (trial - xmax);
+      s = xmax;
+      slipped++;
+    } else
+      s = trial;
+    for (int a = 0; a < 3; a++) dxl[a] = dx[a];
+    // the force on atom 2 without its normal part
+    const auto f2 = force_of(2);
+    const double fn = (f2[0] * dx[0] + f2[2] * dx[2]) / rsq;
+    const double ft = std::hypot(f2[0] - fn * dx[0], f2[2] - fn * dx[2]);
+    ASSERT_NEAR(ft, kt * s, 1e-12) << "step " << n;
+    ASSERT_NEAR(pvec(0) * 0.01, heat, 1e-14) << "step " << n;
+    // type 1 gets f of it, type 2 the rest
+    ASSERT_NEAR(atom_value("tribo_qslip", 1), f * pvec(0), 1e-14);
+    ASSERT_NEAR(atom_value("tribo_qslip", 2), (1.0 - f) * pvec(0), 1e-14);
+  }
+  EXPECT_GT(slipped, 20) << "the pair reached tau A";
+  EXPECT_NEAR(kt * s, tau * area, 1e-12);
+  EXPECT_EQ(pvec(3), 1.0) << "one pair at the strength";
+}
+
+// a row of slider atoms in the hollows of a substrate, moved by fix move along x and y so
+// that contacts stick, slip, open and close
+class ContactHistory : public PairContact {
+ protected:
+  // neigh: the neighbour settings; before: commands before the box (newton, processors)
+  void scene(const std::vector<std::string> &neigh, const std::vector<std::string> &before = {})
+  {
+    cmds({"units lj", "atom_style atomic", "atom_modify map array", "boundary p p f"});
+    cmds(before);
+    cmds({"lattice sc 1.0", "region box block 0 4 0 4 -0.5 3", "create_box 2 box",
+          "region sub block INF INF INF INF -0.1 0.1", "create_atoms 1 region sub",
+          "region sl block INF INF INF INF 0.9 1.1", "create_atoms 2 region sl", "mass * 1.0",
+          "group slider type 2", "displace_atoms slider move 0.5 0.5 -0.25 units box",
+          "pair_style hybrid tribo/contact", "pair_coeff 1 2 tribo/contact 1.2 1.0 kn 100 kt 40 tau 0.3",
+          "pair_coeff 1 1 none", "pair_coeff 2 2 none"});
+    cmds(neigh);
+    cmds({"fix m slider move wiggle 1.2 0.3 0.05 2.0", "timestep 0.01",
+          "compute p all pair tribo/contact", "thermo_style custom step pe c_p[2]"});
+  }
+  std::map<int, std::vector<double>> forces()
+  {
+    std::map<int, std::vector<double>> out;
+    const int n = (int) lmp->atom->natoms;
+    for (int t = 1; t <= n; t++) out[t] = force_of(t);
+    return out;
+  }
+  static double worst(const std::map<int, std::vector<double>> &a,
+                      const std::map<int, std::vector<double>> &b)
+  {
+    double w = 0.0;
+    for (const auto &kv : a)
+      for (int c = 0; c < 3; c++) w = std::max(w, std::fabs(kv.second[c] - b.at(kv.first)[c]));
+    return w;
+  }
+  static double largest(const std::map<int, std::vector<double>> &a)
+  {
+    double w = 0.0;
+    for (const auto &kv : a)
+      for (double v : kv.second) w = std::max(w, std::fabs(v));
+    return w;
+  }
+};
+
+TEST_F(ContactHistory, SurvivesNeighbourRebuilds)
+{
+  scene({"neigh_modify every 1 delay 0 check no"});
+  cmd("run 300 post no");
+  const auto rebuilt = forces();
+  const double heat = pvec(1);
+  close();
+  open();
+  scene({"neighbor 3.0 bin", "neigh_modify every 100000 delay 0 check no"});
+  cmd("run 300 post no");
+  const auto kept = forces();
+  EXPECT_GT(heat, 0.0) << "the contacts slipped";
+  EXPECT_GT(largest(kept), 1.0);
+  EXPECT_LT(worst(rebuilt, kept), 1e-13 * largest(kept));
+  EXPECT_NEAR(pvec(1), heat, 1e-12 * heat);
+}
+
+TEST_F(ContactHistory, SurvivesARestartBitForBit)
+{
+  scene({"neigh_modify every 1 delay 0 check yes"});
+  cmd("run 150 post no");
+  cmd("write_restart contact_history.restart");
+  cmd("run 150 post no");
+  const auto straight = forces();
+  const double heat = pvec(1);
+  close();
+  open();
+  // (pair_style hybrid keeps its sub-styles' coefficients, not which type pairs use them)
+  cmds({"read_restart contact_history.restart", "group slider type 2",
+        "pair_coeff 1 2 tribo/contact 1.2 1.0 kn 100 kt 40 tau 0.3", "pair_coeff 1 1 none",
+        "pair_coeff 2 2 none",
+        "fix m slider move wiggle 1.2 0.3 0.05 2.0", "compute p all pair tribo/contact",
+        "run 150 post no"});
+  const auto resumed = forces();
+  if (nprocs() == 1) {
+    EXPECT_EQ(worst(straight, resumed), 0.0);
+    EXPECT_EQ(pvec(1), heat);
+  } else {
+    EXPECT_LT(worst(straight, resumed), 1e-13 * largest(straight));
+    EXPECT_NEAR(pvec(1), heat, 1e-12 * heat);
+  }
+}
+
+// on 2 ranks the slider crosses the boundary between them (its atoms migrate, and their
+// history with them): the forces are those of one rank; newton off alike
+TEST_F(ContactHistory, MigrationAndNewtonOffAsOneRank)
+{
+  // the reference: each rank alone, in an instance of its own
+  std::map<int, std::vector<double>> ref;
+  close();
+  {
+    std::vector<std::string> args = {"ref", "-log", "none", "-nocite", "-screen", "none"};
+    std::vector<char *> argv;
+    for (auto &a : args) argv.push_back(&a[0]);
+    lmp = new LAMMPS_NS::LAMMPS((int) argv.size(), argv.data(), MPI_COMM_SELF);
+    cmd("plugin load " + plugin_file());
+    scene({"neigh_modify every 1 delay 0 check yes"});
+    cmd("run 300 post no");
+    for (int t = 1; t <= (int) lmp->atom->natoms; t++) {
+      const int i = lmp->atom->map(t);
+      ref[t] = {lmp->atom->f[i][0], lmp->atom->f[i][1], lmp->atom->f[i][2]};
+    }
+    delete lmp;
+    lmp = nullptr;
+  }
+  open();
+  for (const char *newton : {"newton on", "newton off"}) {
+    close();
+    open();
+    std::vector<std::string> before = {newton};
+    if (nprocs() == 2) before.emplace_back("processors 2 1 1");
+    scene({"neigh_modify every 1 delay 0 check yes"}, before);
+    cmd("run 300 post no");
+    const auto got = forces();
+    EXPECT_LT(worst(got, ref), 1e-12 * largest(ref)) << newton;
+  }
+}
+
+class ContactBadInput : public PairContact {
+ protected:
+  void box()
+  {
+    cmds({"units lj", "atom_style atomic", "atom_modify map array", "region b block 0 4 0 4 0 4",
+          "create_box 2 b", "create_atoms 1 single 1 1 1", "create_atoms 2 single 1 1 1.9",
+          "mass * 1"});
+  }
+};
+
+TEST_F(ContactBadInput, Coefficients)
+{
+  box();
+  cmd("pair_style tribo/contact");
+  EXPECT_LMP_ERROR(cmd("pair_coeff 1 2 0 1.0"), "contact distance d must be > 0");
+  EXPECT_LMP_ERROR(cmd("pair_coeff 1 2 1.0 0"), "area A of a particle pair must be > 0");
+  EXPECT_LMP_ERROR(cmd("pair_coeff 1 2 1.0 -1"), "area A of a particle pair must be > 0");
+  EXPECT_LMP_ERROR(cmd("pair_coeff 1 2 1.0"), "takes 'I J d A");
+  EXPECT_LMP_ERROR(cmd("pair_coeff 1 2 1.0 1.0 kn -3"), "kn must be > 0");
+  EXPECT_LMP_ERROR(cmd("pair_coeff 1 2 1.0 1.0 tau 0"), "tau must be > 0");
+  EXPECT_LMP_ERROR(cmd("pair_coeff 1 2 1.0 1.0 partition 1.5"), "partition f");
+  EXPECT_LMP_ERROR(cmd("pair_coeff 1 1 1.0 1.0 partition 0.3"), "needs two different types");
+  EXPECT_LMP_ERROR(cmd("pair_coeff 1 2 1.0 1.0 kn"), "Illegal pair_coeff tribo/contact kn");
+  EXPECT_LMP_ERROR(cmd("pair_coeff 1 2 1.0 1.0 stiff 3"), "Unknown pair coeff tribo/contact");
+  EXPECT_LMP_ERROR(cmd("pair_style tribo/contact conduction"), "Illegal pair_style");
+  EXPECT_LMP_ERROR(cmd("pair_style tribo/contact heat yes"), "Unknown pair style tribo/contact");
+}
+
+TEST_F(ContactBadInput, MissingPartners)
+{
+  box();
+  // the stiffnesses from the material need pair tribo/sph and the hub
+  cmds({"pair_style tribo/contact", "pair_coeff * * 1.0 1.0 tau 1"});
+  EXPECT_LMP_ERROR(cmd("run 0"), "kn and kt from the material need pair style tribo/sph");
+  // tau from the yield stress needs a plastic type
+  cmds({"comm_modify vel yes", "pair_style hybrid/overlay tribo/sph tribo/contact",
+        "pair_coeff 1 1 tribo/sph 7.87 1.662e8 8.147e7",
+        "pair_coeff 2 2 tribo/sph 7.87 1.662e8 8.147e7", "pair_coeff 1 2 tribo/contact 1.0 1.0",
+        "fix hub all tribo/sph"});
+  EXPECT_LMP_ERROR(cmd("run 0"), "tau yield is the shear yield stress of a plastic type");
+  cmd("pair_style tribo/contact conduction yes");
+  cmd("pair_coeff * * 1.0 1.0 kn 1 kt 1 tau 1");
+  cmd("unfix hub");
+  EXPECT_LMP_ERROR(cmd("run 0"), "conduction yes needs pair style tribo/sph");
+  EXPECT_LMP_ERROR(cmd("pair_style hybrid/overlay tribo/contact tribo/contact"),
+                   "may be defined once per simulation");
+}
+
+TEST_F(ContactBadInput, HistoryFixDeleted)
+{
+  box();
+  cmds({"pair_style tribo/contact", "pair_coeff * * 1.0 1.0 kn 1 kt 1 tau 1", "run 0 post no",
+        "unfix TRIBO_CONTACT_HISTORY"});
+  EXPECT_LMP_ERROR(cmd("run 0"), "its history fix TRIBO_CONTACT_HISTORY was deleted");
+}
+
+}    // namespace
