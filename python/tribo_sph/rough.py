@@ -1,0 +1,267 @@
+"""Self-affine rough surfaces and a LAMMPS data file of two rough bodies.
+
+The spectral method (e.g. Persson et al., J. Phys.: Condens. Matter 17 (2005) R1; Jacobs,
+Junge and Pastewka, Surf. Topogr.: Metrol. Prop. 5 (2017) 013001): the heights of a periodic
+face of side L are the inverse Fourier transform of amplitudes sqrt(C(q)) with random phases,
+
+    C(q) ~ q^-(2 + 2H) on a 2-D face,  C(q) ~ q^-(1 + 2H) on a profile (a ridged face),
+
+for 2 pi / lambda_long <= q <= 2 pi / lambda_short, and 0 outside that band (no mean, no
+wavelengths longer than lambda_long or shorter than lambda_short); the heights are then
+scaled to the requested rms exactly.  H is the Hurst exponent (0 < H < 1).
+
+Command line (a data file of a substrate and a slider with rough faces, iron by default):
+
+    python3 -m tribo_sph.rough out.data --a 0.5 --nx 64 --ny 4 --ridged \\
+        --hurst 0.8 --rms 0.5 --long 32 --short 4 --seed 1
+
+Lengths in the units of the data file (um for LAMMPS units micro).  The file holds the atoms
+(atom_style atomic) on a simple cubic lattice of spacing a, their masses, and the sections
+the hub and fix tribo/heat read, so that an input reads it with
+
+    fix hub_STATE all property/atom d_tribo_rho d_tribo_e d2_tribo_s 6 ghost no
+    fix heat_STATE all property/atom temperature d_tribo_dtemp_prev ghost yes
+    read_data out.data fix hub_STATE NULL hub_STATE fix heat_STATE NULL heat_STATE
+"""
+
+import argparse
+import sys
+
+import numpy as np
+
+# atom types of the data file
+BASE, SUBSTRATE, SLIDER, TOP = 1, 2, 3, 4
+
+
+class RoughError(ValueError):
+    """Parameters a surface cannot have."""
+
+
+def check_band(n, length, hurst, rms, lambda_long, lambda_short):
+    """The band must hold wavevectors of the grid; H in (0, 1); rms > 0."""
+    if not 0.0 < hurst < 1.0:
+        raise RoughError(f"Hurst exponent must be in (0, 1), got {hurst}")
+    if not rms > 0.0:
+        raise RoughError(f"rms height must be > 0, got {rms}")
+    if n < 2:
+        raise RoughError(f"a face needs at least 2 grid points per side, got {n}")
+    spacing = length / n
+    if not 0.0 < lambda_short <= lambda_long:
+        raise RoughError(f"cut-offs must satisfy 0 < short ({lambda_short}) <= long "
+                         f"({lambda_long})")
+    if lambda_long > length * (1 + 1e-12):
+        raise RoughError(f"long cut-off {lambda_long} exceeds the face's period {length}")
+    if lambda_short < 2.0 * spacing * (1 - 1e-12):
+        raise RoughError(f"short cut-off {lambda_short} is below the Nyquist wavelength "
+                         f"{2.0 * spacing} of the grid (2 a)")
+
+
+def self_affine(n, length, hurst, rms, lambda_long, lambda_short, seed, ridged=False):
+    """Heights of a periodic self-affine face on an n x n grid (or n points with ridged:
+    a profile h(x), the same along y), spacing length / n, mean 0, rms exactly `rms`."""
+    check_band(n, length, hurst, rms, lambda_long, lambda_short)
+    rng = np.random.default_rng(seed)
+    qlo, qhi = 2.0 * np.pi / lambda_long, 2.0 * np.pi / lambda_short
+    tol = 1e-9 * qhi
+    if ridged:
+        q = 2.0 * np.pi * np.fft.rfftfreq(n, d=length / n)
+        shape, expo = q.shape, -(1.0 + 2.0 * hurst)
+    else:
+        qx = 2.0 * np.pi * np.fft.fftfreq(n, d=length / n)
+        qy = 2.0 * np.pi * np.fft.rfftfreq(n, d=length / n)
+        q = np.hypot(qx[:, None], qy[None, :])
+        shape, expo = q.shape, -(2.0 + 2.0 * hurst)
+    band = (q >= qlo - tol) & (q <= qhi + tol) & (q > 0.0)
+    if not band.any():
+        raise RoughError(f"no wavevector of the grid lies in the band {lambda_short} to "
+                         f"{lambda_long}")
+    amp = np.zeros(shape)
+    amp[band] = np.sqrt(q[band] ** expo)
+    phase = rng.uniform(0.0, 2.0 * np.pi, shape)
+    coef = amp * np.exp(1j * phase)
+    h = np.fft.irfft(coef, n) if ridged else np.fft.irfft2(coef, (n, n))
+    h -= h.mean()
+    h *= rms / np.sqrt(np.mean(h ** 2))
+    return h
+
+
+def spectrum(h, length, ridged=False):
+    """The power spectrum |h(q)|^2 of a periodic face (averaged over rings for a 2-D face):
+    the wavevectors with power and that power."""
+    n = h.shape[0]
+    if ridged:
+        c = np.abs(np.fft.rfft(h)) ** 2
+        q = 2.0 * np.pi * np.fft.rfftfreq(n, d=length / n)
+        return q[1:], c[1:]
+    c = np.abs(np.fft.fft2(h)) ** 2
+    qx = 2.0 * np.pi * np.fft.fftfreq(n, d=length / n)
+    q = np.hypot(qx[:, None], qx[None, :]).ravel()
+    c = c.ravel()
+    # rings one grid wavevector wide
+    dq = 2.0 * np.pi / length
+    ring = np.rint(q / dq).astype(int)
+    nring = ring.max() + 1
+    power = np.bincount(ring, weights=c, minlength=nring)
+    count = np.bincount(ring, minlength=nring)
+    keep = (count > 0) & (np.arange(nring) > 0)
+    return (np.arange(nring) * dq)[keep], (power / np.maximum(count, 1))[keep]
+
+
+def fitted_exponent(q, c, lambda_long, lambda_short):
+    """The slope of log C against log q inside the band."""
+    qlo, qhi = 2.0 * np.pi / lambda_long, 2.0 * np.pi / lambda_short
+    inside = (q >= qlo * (1 - 1e-9)) & (q <= qhi * (1 + 1e-9)) & (c > 0)
+    return np.polyfit(np.log(q[inside]), np.log(c[inside]), 1)[0]
+
+
+def bodies(a, nx, ny, sub_layers, slider_layers, h_sub, h_slider, gap, shift=(0.5, 0.5)):
+    """Atoms of a substrate and a slider on simple cubic lattices of spacing a, periodic in
+    x and y (nx, ny columns).  The substrate's column (i, j) holds the sites k a, k >= 0, up
+    to its face sub_layers a + h_sub; the slider's lattice is shifted by shift * a in x and
+    y, and its face, h_slider above a plane, is placed so that the faces are `gap` apart
+    where they come closest; each slider column holds the sites from the lowest above its
+    face up to a flat top, at least slider_layers of them.  The bottom layer of the
+    substrate is type BASE, the top layer of the slider type TOP.  h_sub and h_slider are
+    (nx, ny) arrays.  Returns positions (N, 3) and types (N,)."""
+    pos, typ = [], []
+    top_sub = sub_layers * a + h_sub
+    for i in range(nx):
+        for j in range(ny):
+            kmax = int(np.floor(top_sub[i, j] / a + 1e-9))
+            for k in range(0, kmax + 1):
+                pos.append((i * a, j * a, k * a))
+                typ.append(BASE if k == 0 else SUBSTRATE)
+    # the faces on the grid of the substrate's columns (the slider's shift is below a
+    # grid spacing: the closest approach is that of the two height maps)
+    base = gap + np.max(top_sub - h_slider)
+    face = base + h_slider
+    k0 = np.ceil(face / a - 1e-9).astype(int)
+    ktop = k0.max() + slider_layers - 1
+    for i in range(nx):
+        for j in range(ny):
+            for k in range(k0[i, j], ktop + 1):
+                pos.append(((i + shift[0]) * a, (j + shift[1]) * a, k * a))
+                typ.append(TOP if k == ktop else SLIDER)
+    pos, typ = np.array(pos), np.array(typ)
+    return pos, typ
+
+
+def close_gap(pos, typ, target, length_x, length_y):
+    """Lower the slider (types SLIDER, TOP) until its closest particle is `target` from the
+    substrate's closest one (periodic in x and y): with target = the contact distance the
+    bodies just touch."""
+    from scipy.spatial import cKDTree
+    sub = pos[typ <= SUBSTRATE]
+    box = [length_x, length_y, 1e300]
+    tree = cKDTree(np.column_stack([sub[:, 0] % length_x, sub[:, 1] % length_y, sub[:, 2]]),
+                   boxsize=box[:2] + [np.ptp(pos[:, 2]) * 10 + 1.0])
+    slider = typ >= SLIDER
+    for _ in range(50):
+        sl = pos[slider]
+        dist, _ = tree.query(np.column_stack([sl[:, 0] % length_x, sl[:, 1] % length_y,
+                                              sl[:, 2]]))
+        gap = dist.min() - target
+        if abs(gap) < 1e-9 * target:
+            break
+        # a vertical move changes the closest distance by at most as much
+        pos[slider, 2] -= gap
+    return pos
+
+
+def write_data(path, pos, typ, a, nx, ny, rho0, temperature, ghost_margin=3.0,
+               hub="hub", heat="heat"):
+    """A LAMMPS data file (atom_style atomic) with the sections <hub>_STATE (rho0, 0 energy,
+    0 stress) and <heat>_STATE (the temperature)."""
+    mass = rho0 * a ** 3
+    zlo, zhi = pos[:, 2].min() - ghost_margin * a, pos[:, 2].max() + ghost_margin * a
+    n = len(pos)
+    with open(path, "w") as f:
+        f.write("# two rough bodies: tribo_sph.rough\n\n")
+        f.write(f"{n} atoms\n4 atom types\n\n")
+        f.write(f"{-0.5 * a:.12g} {(nx - 0.5) * a:.12g} xlo xhi\n")
+        f.write(f"{-0.5 * a:.12g} {(ny - 0.5) * a:.12g} ylo yhi\n")
+        f.write(f"{zlo:.12g} {zhi:.12g} zlo zhi\n\nMasses\n\n")
+        for t in (BASE, SUBSTRATE, SLIDER, TOP):
+            f.write(f"{t} {mass:.12g}\n")
+        f.write("\nAtoms # atomic\n\n")
+        for k in range(n):
+            f.write(f"{k + 1} {typ[k]} {pos[k, 0]:.12g} {pos[k, 1]:.12g} {pos[k, 2]:.12g}\n")
+        f.write(f"\n{hub}_STATE\n\n")
+        for k in range(n):
+            f.write(f"{k + 1} {rho0:.12g} 0 0 0 0 0 0 0\n")
+        f.write(f"\n{heat}_STATE\n\n")
+        for k in range(n):
+            f.write(f"{k + 1} {temperature:.12g} 0\n")
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(prog="python3 -m tribo_sph.rough",
+                                description="two iron bodies with self-affine rough faces, "
+                                            "as a LAMMPS data file")
+    p.add_argument("output")
+    p.add_argument("--a", type=float, default=0.5, help="lattice spacing")
+    p.add_argument("--nx", type=int, default=64)
+    p.add_argument("--ny", type=int, default=4)
+    p.add_argument("--ridged", action="store_true",
+                   help="profiles h(x), the same along y (a slab with ridges along y)")
+    p.add_argument("--hurst", type=float, default=0.8)
+    p.add_argument("--rms", type=float, default=0.5, help="rms height of each face")
+    p.add_argument("--long", type=float, default=None, help="long cut-off (default nx a)")
+    p.add_argument("--short", type=float, default=None, help="short cut-off (default 4 a)")
+    p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--sub-layers", type=int, default=8)
+    p.add_argument("--slider-layers", type=int, default=8)
+    p.add_argument("--gap", type=float, default=None,
+                   help="distance of the closest slider and substrate particles (default a)")
+    p.add_argument("--rho0", type=float, default=7.86, help="density (pg/um^3 in micro)")
+    p.add_argument("--temperature", type=float, default=300.0)
+    p.add_argument("--slider-rms", type=float, default=None,
+                   help="rms of the slider's face (default: --rms; 0: flat)")
+    args = p.parse_args(argv)
+    a = args.a
+    length = args.nx * a
+    lam_long = args.long if args.long is not None else length
+    lam_short = args.short if args.short is not None else 4.0 * a
+    try:
+        if args.ridged:
+            h1 = self_affine(args.nx, length, args.hurst, args.rms, lam_long, lam_short,
+                             args.seed, ridged=True)
+            h_sub = np.repeat(h1[:, None], args.ny, axis=1)
+        else:
+            if args.nx != args.ny:
+                raise RoughError("a 2-D rough face needs nx = ny (a square periodic face)")
+            h_sub = self_affine(args.nx, length, args.hurst, args.rms, lam_long, lam_short,
+                                args.seed)
+        srms = args.rms if args.slider_rms is None else args.slider_rms
+        if srms < 0:
+            raise RoughError(f"slider rms must be >= 0, got {srms}")
+        if srms == 0:
+            h_sl = np.zeros_like(h_sub)
+        elif args.ridged:
+            h2 = self_affine(args.nx, length, args.hurst, srms, lam_long, lam_short,
+                             args.seed + 1000003, ridged=True)
+            h_sl = np.repeat(h2[:, None], args.ny, axis=1)
+        else:
+            h_sl = self_affine(args.nx, length, args.hurst, srms, lam_long, lam_short,
+                               args.seed + 1000003)
+        if args.sub_layers < 2 or args.slider_layers < 2:
+            raise RoughError("each body needs at least 2 layers")
+    except RoughError as e:
+        print(f"tribo_sph.rough: {e}", file=sys.stderr)
+        return 2
+    # the slider's face is its heights turned upside down (asperities point down); it is
+    # lowered until its closest particle is `gap` (default a, the contact distance) from the
+    # substrate's
+    pos, typ = bodies(a, args.nx, args.ny, args.sub_layers, args.slider_layers, h_sub,
+                      -h_sl, a)
+    pos = close_gap(pos, typ, a if args.gap is None else args.gap, args.nx * a, args.ny * a)
+    write_data(args.output, pos, typ, a, args.nx, args.ny, args.rho0, args.temperature)
+    nsl = int(np.sum(typ >= SLIDER))
+    print(f"tribo_sph.rough: {len(pos)} atoms ({len(pos) - nsl} substrate, {nsl} slider), "
+          f"rms {args.rms} / {srms}, H {args.hurst}, band {lam_short} to {lam_long}, seed "
+          f"{args.seed} -> {args.output}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
