@@ -5,7 +5,8 @@
    The contact of two solid bodies, particle pair by particle pair (dx = x_i - x_j, r < d):
    - normal: U_n = 1/2 kn (d - r)^2, repulsion against interpenetration;
    - tangential: a stick spring kt on the elastic tangential displacement (its history in
-     fix neigh/history) up to the junction strength tau A; beyond it the pair slips.
+     fix neigh/history) up to the junction strength tau A_ij; beyond it the pair slips.
+     A_ij = 2 A / (n_i + n_j): a particle's face A shared by its n touching pairs.
    kn = E A / d and kt = G A / d by default: a prism of cross-section A and length d between
    the particles' centres, half in each body (E, G the series means of the two materials).
    tau is given, or the shear yield stress sigma_y / sqrt(3) of the weaker atom of the pair
@@ -47,7 +48,8 @@ static constexpr int NHISTORY = 6;
 PairTriboContact::PairTriboContact(LAMMPS *lmp) :
     Pair(lmp), conduction_flag(0), dist(nullptr), area(nullptr), kn_set(nullptr),
     kt_set(nullptr), tau_set(nullptr), part(nullptr), kn(nullptr), kt(nullptr), cut(nullptr),
-    cond_on(0), fix_sph(nullptr), fix_history(nullptr), iqslip(-1), incontact(-1)
+    cond_on(0), fix_sph(nullptr), fix_history(nullptr), iqslip(-1), incontact(-1),
+    comm_stage(STAGE_COUNT)
 {
   restartinfo = 1;
   writedata = 1;
@@ -58,7 +60,9 @@ PairTriboContact::PairTriboContact(LAMMPS *lmp) :
   // fix neigh/history keeps the history of every pair of the list, not only of the pairs a
   // finite-size list marks as touching (this list does not mark them)
   beyond_contact = 1;
-  comm_reverse = 2;
+  // the touching pairs of each atom (forward and reverse), then the heat power (reverse)
+  comm_forward = 1;
+  comm_reverse = 1;
   // compute pair tribo/contact: [1] slip heat power, [2] slip heat so far, [3] touching
   // pairs, [4] pairs at the junction strength
   nextra = 4;
@@ -312,9 +316,8 @@ void PairTriboContact::compute(int eflag, int vflag)
   const int nall = atom->nlocal + atom->nghost;
   const int nzero = force->newton_pair ? nall : atom->nlocal;
   double *qslip = atom->dvector[iqslip];
-  double *ncontact = atom->dvector[incontact];
   std::fill(qslip, qslip + nzero, 0.0);
-  std::fill(ncontact, ncontact + nzero, 0.0);
+  count_contacts();
 
   bool yield = false;
   for (int i = 1; i <= atom->ntypes; i++)
@@ -327,7 +330,10 @@ void PairTriboContact::compute(int eflag, int vflag)
     constexpr int K = decltype(k)::value;
     eval<K / 8, (K / 4) % 2, (K / 2) % 2, K % 2>(mine);
   });
-  if (force->newton_pair) comm->reverse_comm(this);
+  if (force->newton_pair) {
+    comm_stage = STAGE_HEAT;
+    comm->reverse_comm(this);
+  }
   if (fix_sph) {
     double *q = fix_sph->heat_power();
     for (int i = 0; i < atom->nlocal; i++) q[i] += qslip[i];
@@ -363,7 +369,7 @@ void PairTriboContact::eval(double *sums)
   int **firsttouch = fix_history->firstflag;
   double **firstxi = fix_history->firstvalue;
   double *qslip = atom->dvector[iqslip];
-  double *ncontact = atom->dvector[incontact];
+  const double *ncontact = atom->dvector[incontact];
   const double *temp = atom->temperature;
   const double *rho = COND ? fix_sph->density() : nullptr;
   const double *kappa = COND ? fix_sph->conductivity() : nullptr;
@@ -412,21 +418,20 @@ void PairTriboContact::eval(double *sums)
                               touch[jj] ? dx[2] - dxlast[2] : 0.0};
         double tau = tau_set[itype][jtype];
         if (TAU && tau == AUTO) tau = MIN(shear_yield(i), shear_yield(j));
+        // the pair's share of the particles' area: A 2 / (n_i + n_j)
+        const double apair = 2.0 * area[itype][jtype] / (ncontact[i] + ncontact[j]);
         const auto c = TriboSPH::contact_force(dx, rsq, du, d, kn[itype][jtype],
-                                               kt[itype][jtype], tau * area[itype][jtype], xi,
-                                               update_xi);
+                                               kt[itype][jtype], tau * apair, xi, update_xi);
         // (at a setup too: the reference of the next step's displacement)
         touch[jj] = 1;
         for (int a = 0; a < 3; a++) dxlast[a] = dx[a];
         f[i][0] += c.f[0];
         f[i][1] += c.f[1];
         f[i][2] += c.f[2];
-        ncontact[i] += 1.0;
         if (jown) {
           f[j][0] -= c.f[0];
           f[j][1] -= c.f[1];
           f[j][2] -= c.f[2];
-          ncontact[j] += 1.0;
         }
         q = c.heat;
         touching += share;
@@ -465,27 +470,63 @@ void PairTriboContact::eval(double *sums)
 
 /* ---------------------------------------------------------------------- */
 
+/* ----------------------------------------------------------------------
+   the number of touching pairs of each atom, owned and ghost, before the forces: the
+   junction strength of a pair is its share of the atoms' area
+------------------------------------------------------------------------- */
+
+void PairTriboContact::count_contacts()
+{
+  double **x = atom->x;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const bool newton = force->newton_pair;
+  double *ncontact = atom->dvector[incontact];
+  std::fill(ncontact, ncontact + nall, 0.0);
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      const double d = dist[type[i]][type[j]];
+      if (!(rsq < d * d && rsq > 0.0)) continue;
+      ncontact[i] += 1.0;
+      if (newton || j < nlocal) ncontact[j] += 1.0;
+    }
+  }
+  comm_stage = STAGE_COUNT;
+  if (newton) comm->reverse_comm(this);
+  comm->forward_comm(this);
+}
+
+int PairTriboContact::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
+                                        int * /*pbc*/)
+{
+  const double *ncontact = atom->dvector[incontact];
+  for (int k = 0; k < n; k++) buf[k] = ncontact[list[k]];
+  return n;
+}
+
+void PairTriboContact::unpack_forward_comm(int n, int first, double *buf)
+{
+  double *ncontact = atom->dvector[incontact];
+  for (int k = 0; k < n; k++) ncontact[first + k] = buf[k];
+}
+
 int PairTriboContact::pack_reverse_comm(int n, int first, double *buf)
 {
-  const double *qslip = atom->dvector[iqslip];
-  const double *ncontact = atom->dvector[incontact];
-  int m = 0;
-  for (int i = first; i < first + n; i++) {
-    buf[m++] = qslip[i];
-    buf[m++] = ncontact[i];
-  }
-  return m;
+  const double *v = atom->dvector[comm_stage == STAGE_COUNT ? incontact : iqslip];
+  for (int k = 0; k < n; k++) buf[k] = v[first + k];
+  return n;
 }
 
 void PairTriboContact::unpack_reverse_comm(int n, int *list, double *buf)
 {
-  double *qslip = atom->dvector[iqslip];
-  double *ncontact = atom->dvector[incontact];
-  int m = 0;
-  for (int k = 0; k < n; k++) {
-    qslip[list[k]] += buf[m++];
-    ncontact[list[k]] += buf[m++];
-  }
+  double *v = atom->dvector[comm_stage == STAGE_COUNT ? incontact : iqslip];
+  for (int k = 0; k < n; k++) v[list[k]] += buf[k];
 }
 
 /* ---------------------------------------------------------------------- */

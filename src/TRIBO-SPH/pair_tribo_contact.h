@@ -41,6 +41,8 @@ class PairTriboContact : public Pair, public TriboSPH::HubClient {
   double single(int, int, int, int, double, double, double, double &) override;
   void *extract(const char *, int &) override;
   void *extract_peratom(const char *, int &) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
   int pack_reverse_comm(int, int, double *) override;
   void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
@@ -66,6 +68,10 @@ class PairTriboContact : public Pair, public TriboSPH::HubClient {
   class FixNeighHistory *fix_history;
   TriboSPH::PropertyFixes props;
   int iqslip, incontact;    // d_tribo_qslip (slip heat power), d_tribo_ncontact (touching pairs)
+  enum { STAGE_COUNT, STAGE_HEAT };
+  int comm_stage;    // what the reverse communication carries
+
+  void count_contacts();
 
   void allocate();
   void find_atom_props();
