@@ -1,0 +1,75 @@
+#!/usr/bin/python3
+"""The friction-rough scene, quick variant (a 32 x 4 column slab of two iron bodies with
+ridged self-affine faces, 0.6 um of slide at 20 m/s), at two loads, on 2 MPI ranks: friction
+and its heat that come out of the material.
+usage: test_rough_quick.py <lmp> <plugin dir> <potentials dir>
+
+Physics checks:
+- mu > 0 by more than 3 standard errors of its block means over the steady part, at both
+  loads;
+- the energy budget: drive work + work of the load = kinetic + contact potential + internal
+  energy of the SPH solids, to 1 % of the drive work;
+- the heat: the thermal energy from the temperatures (fix tribo/heat, sum m H(T)) against
+  the heat the sources booked (the contact's slip heat + beta times the plastic work), to 1 %;
+- the real contact area grows with the load (3 times the load: a larger area by more than
+  its scatter).
+Bookkeeping (by construction): the slip heat is >= 0 and never falls."""
+import os
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+
+from scene_run import Checks
+from tribo_sph import rough, rough_scene
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SCRIPT = os.path.join(HERE, "..", "examples", "friction-rough", "in.friction-rough")
+
+lmp, plugindir, potentials = sys.argv[1:4]
+check = Checks()
+
+
+def run(out, data, *var):
+    env = dict(os.environ, LAMMPS_PLUGIN_PATH=plugindir, LAMMPS_POTENTIALS=potentials,
+               OMP_NUM_THREADS="1", OMPI_MCA_rmaps_base_oversubscribe="1")
+    cmd = ["mpirun", "--oversubscribe", "-np", "2", lmp, "-in", SCRIPT, "-var", "data", data,
+           "-var", "out", out, "-log", os.path.join(out, "log.lammps"), "-screen", "none",
+           "-var", "slide", "0.6", "-var", "V", "20", "-var", "nout", "50", *var]
+    if os.geteuid() == 0:
+        cmd.insert(1, "--allow-run-as-root")
+    return subprocess.run(cmd, env=env, cwd=out, stdin=subprocess.DEVNULL, capture_output=True,
+                          text=True, timeout=600)
+
+
+with tempfile.TemporaryDirectory() as top:
+    data = os.path.join(top, "quick.data")
+    rc = rough.main([data, "--a", "0.5", "--nx", "32", "--ny", "4", "--ridged", "--rms", "0.4",
+                     "--sub-layers", "6", "--slider-layers", "6", "--seed", "1"])
+    check("the generator wrote the data file", rc == 0)
+    results = {}
+    for pressure in ("1e5", "3e5"):
+        out = os.path.join(top, "P" + pressure)
+        os.makedirs(out)
+        r = run(out, data, "-var", "P", pressure)
+        check(f"the run at {pressure} kPa ends", r.returncode == 0, r.stderr[-1000:])
+        if r.returncode != 0:
+            continue
+        s = rough_scene.summary(out)
+        results[pressure] = s
+        check(f"mu > 0 by more than 3 standard errors at {pressure} kPa",
+              s["mu"] > 3.0 * s["mu_se"] and s["mu_se"] > 0, f"{s['mu']:.4f} +- {s['mu_se']:.4f}")
+        check(f"the budget closes to 1 % at {pressure} kPa", abs(s["budget"]) < 0.01,
+              f"{s['budget']:.2e}")
+        check(f"heat from the temperatures = heat booked, to 1 %, at {pressure} kPa",
+              abs(s["heat_check"]) < 0.01, f"{s['heat_check']:.2e}")
+        d = rough_scene.read(out)
+        check(f"the slip heat never falls and is >= 0 at {pressure} kPa",
+              bool(np.all(np.diff(d["qslip"]) >= 0) and d["qslip"][-1] > 0))
+    if len(results) == 2:
+        lo, hi = results["1e5"], results["3e5"]
+        check("the real contact area grows with the load",
+              hi["Ar_fraction"] > lo["Ar_fraction"] * 1.2,
+              f"{lo['Ar_fraction']:.3f} -> {hi['Ar_fraction']:.3f}")
+check.finish()
