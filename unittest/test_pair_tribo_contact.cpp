@@ -10,6 +10,8 @@
 // - A slider row over a substrate moved by fix move: its forces are the same whether the
 //   neighbour list is rebuilt at every step or never, across a restart (bit for bit on one
 //   rank) and, on 2 ranks, with atoms migrating, as on one rank (to round-off).
+// - Free slider atoms sliding over a substrate: energy + slip heat conserved to second order
+//   in dt, also with two images of a partner in an atom's list.
 // - Bad input.
 // Bookkeeping checks (they hold by construction): the running total against the sum of the
 // steps' heat, the partition of the per-atom heat.
@@ -141,12 +143,21 @@ TEST(ContactLaw, TurningIntoTheNewTangentPlaneKeepsTheLength)
   EXPECT_DOUBLE_EQ(c.energy, 0.5 * 40.0 * 0.01) << "what the spring stores";
 }
 
+// the stored energy, less the work the spring took back over the step (trapezoidal: its
+// force at the start, 0 at the end), never below 0
 TEST(ContactLaw, AnOpeningContactGivesUpItsStoredEnergy)
 {
   double xi[3] = {0.01, -0.02, 0.0};
-  EXPECT_DOUBLE_EQ(contact_release(40.0, xi), 0.5 * 40.0 * 5e-4);
+  const double still[3] = {0.0, 0.0, 0.0};
+  EXPECT_DOUBLE_EQ(contact_release(40.0, xi, still), 0.5 * 40.0 * 5e-4);
   EXPECT_EQ(xi[0], 0.0);
   EXPECT_EQ(xi[1], 0.0);
+  double xj[3] = {0.01, 0.0, 0.0};
+  const double on[3] = {0.004, 0.0, 0.3};
+  EXPECT_DOUBLE_EQ(contact_release(40.0, xj, on), 0.5 * 40.0 * 0.01 * 0.014);
+  double xk[3] = {0.01, 0.0, 0.0};
+  const double back[3] = {-0.03, 0.0, 0.0};
+  EXPECT_EQ(contact_release(40.0, xk, back), 0.0);
 }
 
 class PairContact : public LammpsTest {
@@ -395,6 +406,63 @@ TEST_F(ContactHistory, MigrationAndNewtonOffAsOneRank)
   }
 }
 
+// free slider atoms (fix nve) pressed onto a held substrate and sliding over it in all
+// directions: kinetic + potential (contact and load) + slip heat is conserved, and its drift
+// falls faster than dt (the slip heat of opening contacts by the trapezoidal rule; with the
+// stored energy alone the drift was 10 times larger and fell as dt).  With a skin of 1.6
+// and a box of 3 the list's range d + skin = 2.8 holds a touching partner (0.5 away along x)
+// and its image (2.5 away): fix neigh/history gives both the partner's history; the same
+// conservation
+class ContactEnergy : public PairContact {
+ protected:
+  // the slider in the hollows, 0.008 inside the contact distance; skin the neighbor skin
+  double drift(double dt, double skin, int ncell, double &heat)
+  {
+    cmds({"units lj", "atom_style atomic", "atom_modify map array", "boundary p p f",
+          "lattice sc 1.0", "region box block 0 " + std::to_string(ncell) + " 0 4 -0.5 8",
+          "create_box 2 box",
+          "region sub block INF INF INF INF -0.1 0.1", "create_atoms 1 region sub",
+          "region sl block INF INF INF INF 0.9 1.1", "create_atoms 2 region sl", "mass * 1.0",
+          "group slider type 2", "neighbor " + std::to_string(skin) + " bin",
+          "displace_atoms slider move 0.5 0.5 -0.04 units box",
+          "pair_style hybrid tribo/contact",
+          "pair_coeff 1 2 tribo/contact 1.2 1.0 kn 100 kt 40 tau 0.3", "pair_coeff 1 1 none",
+          "pair_coeff 2 2 none", "velocity slider create 1.0 4928 dist gaussian mom no rot no",
+          "velocity slider set 2.0 0.5 0.0 sum yes", "velocity slider set NULL NULL 0.0",
+          "fix nve slider nve", "fix add slider addforce 0 0 -2.0", "fix_modify add energy yes",
+          "timestep " + std::to_string(dt), "compute p all pair tribo/contact",
+          "compute ke all ke", "variable etot equal c_ke+pe+c_p[2]",
+          "thermo_style custom step c_ke pe c_p[2]", "thermo_modify norm no", "run 0 post no"});
+    // the mean deviation at the ends of 40 blocks (the end alone scatters: the slide is
+    // chaotic)
+    const double e0 = eval("v_etot");
+    double mean = 0.0;
+    for (int b = 0; b < 40; b++) {
+      cmd("run " + std::to_string((int) std::lround(0.1 / dt)) + " post no");
+      mean += std::fabs(eval("v_etot") - e0) / e0 / 40.0;
+    }
+    heat = pvec(1) / e0;
+    return mean;
+  }
+};
+
+TEST_F(ContactEnergy, ConservedToSecondOrderInDt)
+{
+  for (const auto &[skin, ncell] : {std::pair<double, int>{0.3, 4}, {1.6, 3}}) {
+    double heat, heat2;
+    const double coarse = drift(0.004, skin, ncell, heat);
+    close();
+    open();
+    const double fine = drift(0.001, skin, ncell, heat2);
+    close();
+    open();
+    EXPECT_GT(heat2, 0.05) << "skin " << skin << ": the contacts slipped";
+    EXPECT_LT(fine, 2e-5) << "skin " << skin;
+    // 16 for dt^2, 4 for dt (measured: 8 and 6; a chaotic slide leaves a floor near 5e-6)
+    EXPECT_GT(coarse, 4.0 * fine) << "skin " << skin << ": convergence in dt";
+  }
+}
+
 class ContactBadInput : public PairContact {
  protected:
   void box()
@@ -441,6 +509,13 @@ TEST_F(ContactBadInput, MissingPartners)
   EXPECT_LMP_ERROR(cmd("run 0"), "conduction yes needs pair style tribo/sph");
   EXPECT_LMP_ERROR(cmd("pair_style hybrid/overlay tribo/contact tribo/contact"),
                    "may be defined once per simulation");
+}
+
+TEST_F(ContactBadInput, BoxBelowTwiceTheContactDistance)
+{
+  box();
+  cmds({"pair_style tribo/contact", "pair_coeff * * 2.5 1.0 kn 1 kt 1 tau 1"});
+  EXPECT_LMP_ERROR(cmd("run 0"), "periodic box length 4 along x must exceed 2 d");
 }
 
 TEST_F(ContactBadInput, HistoryFixDeleted)

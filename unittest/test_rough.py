@@ -63,6 +63,20 @@ class Face(unittest.TestCase):
         self.assertLess(c[q > 1.2 * qhi].max(), 1e-20 * c.max())
 
 
+class Resample(unittest.TestCase):
+    """The same face on a lattice of half the spacing: equal at the coarse points, with the
+    same rms (band-limited: no power at the coarse Nyquist wavelength)."""
+
+    def test_profile_and_face(self):
+        for ridged, n in ((True, 64), (False, 32)):
+            h = rough.self_affine(n, 32.0, 0.8, 0.4, 32.0, 2.0 * 32.0 / n * 2, seed=1,
+                                  ridged=ridged)
+            f = rough.resample(h, 2 * n)
+            coarse = f[::2] if ridged else f[::2, ::2]
+            self.assertLess(np.abs(coarse - h).max(), 1e-14)
+            self.assertAlmostEqual(np.sqrt(np.mean(f ** 2)), 0.4, places=12)
+
+
 class Bodies(unittest.TestCase):
     def test_the_closest_pair_is_the_gap_and_the_types(self):
         a, nx, ny = 0.5, 32, 4

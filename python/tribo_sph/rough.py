@@ -85,6 +85,21 @@ def self_affine(n, length, hurst, rms, lambda_long, lambda_short, seed, ridged=F
     return h
 
 
+def resample(h, n_out):
+    """The band-limited face h (n points, or n x n) on n_out points per side, by zero-padding
+    its Fourier transform: the same face on a finer lattice (exact while the face has no
+    power at the Nyquist wavelength of the coarse grid)."""
+    n = h.shape[0]
+    if h.ndim == 1:
+        return np.fft.irfft(np.fft.rfft(h), n_out) * (n_out / n)
+    coef = np.fft.rfft2(h)
+    full = np.zeros((n_out, n_out // 2 + 1), complex)
+    half = n // 2
+    full[:half, :half + 1] = coef[:half, :half + 1]
+    full[n_out - (n - half):, :half + 1] = coef[half:, :half + 1]
+    return np.fft.irfft2(full, (n_out, n_out)) * (n_out / n) ** 2
+
+
 def spectrum(h, length, ridged=False):
     """The power spectrum |h(q)|^2 of a periodic face (averaged over rings for a 2-D face):
     the wavevectors with power and that power."""
@@ -209,6 +224,9 @@ def main(argv=None):
     p.add_argument("--long", type=float, default=None, help="long cut-off (default nx a)")
     p.add_argument("--short", type=float, default=None, help="short cut-off (default 4 a)")
     p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--face-grid", type=int, default=None,
+                   help="generate the faces on this many points per side and resample them "
+                        "onto nx (the same faces at another lattice spacing; default nx)")
     p.add_argument("--sub-layers", type=int, default=8)
     p.add_argument("--slider-layers", type=int, default=8)
     p.add_argument("--gap", type=float, default=None,
@@ -222,28 +240,23 @@ def main(argv=None):
     length = args.nx * a
     lam_long = args.long if args.long is not None else length
     lam_short = args.short if args.short is not None else 4.0 * a
+    grid = args.nx if args.face_grid is None else args.face_grid
+
+    def face(rms, seed):
+        h = resample(self_affine(grid, length, args.hurst, rms, lam_long, lam_short, seed,
+                                 ridged=args.ridged), args.nx)
+        return np.repeat(h[:, None], args.ny, axis=1) if args.ridged else h
+
     try:
-        if args.ridged:
-            h1 = self_affine(args.nx, length, args.hurst, args.rms, lam_long, lam_short,
-                             args.seed, ridged=True)
-            h_sub = np.repeat(h1[:, None], args.ny, axis=1)
-        else:
-            if args.nx != args.ny:
-                raise RoughError("a 2-D rough face needs nx = ny (a square periodic face)")
-            h_sub = self_affine(args.nx, length, args.hurst, args.rms, lam_long, lam_short,
-                                args.seed)
+        if not args.ridged and args.nx != args.ny:
+            raise RoughError("a 2-D rough face needs nx = ny (a square periodic face)")
+        if grid > args.nx or grid < 2:
+            raise RoughError(f"--face-grid must be from 2 to nx = {args.nx}, got {grid}")
+        h_sub = face(args.rms, args.seed)
         srms = args.rms if args.slider_rms is None else args.slider_rms
         if srms < 0:
             raise RoughError(f"slider rms must be >= 0, got {srms}")
-        if srms == 0:
-            h_sl = np.zeros_like(h_sub)
-        elif args.ridged:
-            h2 = self_affine(args.nx, length, args.hurst, srms, lam_long, lam_short,
-                             args.seed + 1000003, ridged=True)
-            h_sl = np.repeat(h2[:, None], args.ny, axis=1)
-        else:
-            h_sl = self_affine(args.nx, length, args.hurst, srms, lam_long, lam_short,
-                               args.seed + 1000003)
+        h_sl = np.zeros_like(h_sub) if srms == 0 else face(srms, args.seed + 1000003)
         if args.sub_layers < 2 or args.slider_layers < 2:
             raise RoughError("each body needs at least 2 layers")
     except RoughError as e:

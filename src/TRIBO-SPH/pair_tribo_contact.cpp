@@ -20,6 +20,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "fix_neigh_history.h"
 #include "force.h"
@@ -298,6 +299,15 @@ double PairTriboContact::init_one(int i, int j)
                         "stress of a plastic type, and neither is plastic (pair_coeff "
                         "tribo/sph ... plastic); give 'tau TAU' (pressure)", i, j);
   }
+  // two images of one partner touching one atom would share its history; an image is told
+  // from the partner by a jump of dx longer than the skin (see eval)
+  const double shortest = MAX(2.0 * dist[i][j], neighbor->skin);
+  for (int dim = 0; dim < 3; dim++)
+    if (domain->periodicity[dim] && domain->prd[dim] <= shortest)
+      error->all(FLERR, "Pair style tribo/contact types {} {}: the periodic box length {} "
+                        "along {} must exceed 2 d and the neighbor skin ({}), or two images of "
+                        "a particle could share one contact history; make the box longer", i, j,
+                 domain->prd[dim], "xyz"[dim], shortest);
   cut[i][j] = dist[i][j];
   if (cond_on && fix_sph->has_materials()) {
     const double hmax = MAX(fix_sph->hlimit(i), fix_sph->hlimit(j));
@@ -382,6 +392,8 @@ void PairTriboContact::eval(double *sums)
   // the stick displacements grow only in a time step (not at a setup or in a minimization)
   const bool update_xi = !update->setupflag && update->whichflag == 1;
   const double inv_dt = 1.0 / update->dt;
+  // no pair moves by more than the skin in one step (else the list would be stale)
+  const double skinsq = neighbor->skin * neighbor->skin;
   const double inv_sqrt3 = 1.0 / std::sqrt(3.0);
   // the shear yield stress of atom i, or 1e300 for a type that does not yield
   auto shear_yield = [&](int i) {
@@ -410,9 +422,18 @@ void PairTriboContact::eval(double *sums)
       const double d = dist[itype][jtype];
       double q = 0.0;
 
+      // the history is that of this pair: a partner's other periodic image (fix
+      // neigh/history matches partners by ID) was not at dx_last one step ago
+      double *dxlast = xi + 3;
+      if (touch[jj]) {
+        const double dd[3] = {dx[0] - dxlast[0], dx[1] - dxlast[1], dx[2] - dxlast[2]};
+        if (dd[0] * dd[0] + dd[1] * dd[1] + dd[2] * dd[2] > skinsq) {
+          touch[jj] = 0;
+          for (int a = 0; a < NHISTORY; a++) xi[a] = 0.0;
+        }
+      }
       if (rsq < d * d && rsq > 0.0) {
         // a contact that starts in this step starts unstrained
-        double *dxlast = xi + 3;
         const double du[3] = {touch[jj] ? dx[0] - dxlast[0] : 0.0,
                               touch[jj] ? dx[1] - dxlast[1] : 0.0,
                               touch[jj] ? dx[2] - dxlast[2] : 0.0};
@@ -442,7 +463,8 @@ void PairTriboContact::eval(double *sums)
       } else if (touch[jj]) {
         // an opening contact gives up its stored tangential energy (a setup keeps it)
         if (update_xi) {
-          q = TriboSPH::contact_release(kt[itype][jtype], xi);
+          const double du[3] = {dx[0] - dxlast[0], dx[1] - dxlast[1], dx[2] - dxlast[2]};
+          q = TriboSPH::contact_release(kt[itype][jtype], xi, du);
           touch[jj] = 0;
         }
       }

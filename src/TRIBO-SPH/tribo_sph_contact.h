@@ -155,12 +155,17 @@ inline ContactForce contact_force(const double *dx, double rsq, const double *du
   return c;
 }
 
-// the heat of a contact that opens (r >= d): the stick spring's stored energy, released
-inline double contact_release(double kt, double *xi)
+// the heat of a contact that opens in this step (r >= d), du the change of dx over the step:
+// its stored energy, less what the spring's force, which acted at the step's start and is 0
+// at its end, took back over the step by the trapezoidal rule:
+// 1/2 kt |xi|^2 + 1/2 kt xi . du (>= 0: a spring that would give back more than it stored
+// books none)
+inline double contact_release(double kt, double *xi, const double *du)
 {
-  const double q = 0.5 * kt * (xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2]);
+  const double q = 0.5 * kt * (xi[0] * (xi[0] + du[0]) + xi[1] * (xi[1] + du[1]) +
+                               xi[2] * (xi[2] + du[2]));
   xi[0] = xi[1] = xi[2] = 0.0;
-  return q;
+  return q > 0.0 ? q : 0.0;
 }
 
 }    // namespace TriboSPH
