@@ -19,11 +19,10 @@ Physics checks:
 Bookkeeping checks (they hold by construction of the rule): no pair-step booked negative heat
 and the friction heat never falls."""
 import os
-import subprocess
 import sys
 import tempfile
 
-from scene_run import Checks
+from scene_run import Checks, run_input
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SCENE = os.path.join(HERE, "..", "examples", "friction-contact")
@@ -34,15 +33,8 @@ check = Checks()
 
 
 def run(out, *var):
-    env = dict(os.environ, LAMMPS_PLUGIN_PATH=plugindir, LAMMPS_POTENTIALS=potentials,
-               OMP_NUM_THREADS="1", OMPI_MCA_rmaps_base_oversubscribe="1")
-    cmd = ["mpirun", "--oversubscribe", "-np", "2", lmp, "-in",
-           os.path.join(SCENE, "in.friction-contact"), "-var", "quick", "1", "-var", "out", out,
-           "-log", os.path.join(out, "log.lammps"), "-screen", "none", *var]
-    if os.geteuid() == 0:
-        cmd.insert(1, "--allow-run-as-root")
-    return subprocess.run(cmd, env=env, cwd=out, stdin=subprocess.DEVNULL, capture_output=True,
-                          text=True, timeout=900)
+    return run_input(lmp, plugindir, potentials, os.path.join(SCENE, "in.friction-contact"),
+                     out, ["-var", "quick", "1", *var], nprocs=2, timeout=900)
 
 
 with tempfile.TemporaryDirectory() as top:

@@ -15,13 +15,12 @@ Physics checks:
   its scatter).
 Bookkeeping (by construction): the slip heat is >= 0 and never falls."""
 import os
-import subprocess
 import sys
 import tempfile
 
 import numpy as np
 
-from scene_run import Checks
+from scene_run import Checks, run_input
 from tribo_sph import rough, rough_scene
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -32,15 +31,9 @@ check = Checks()
 
 
 def run(out, data, *var):
-    env = dict(os.environ, LAMMPS_PLUGIN_PATH=plugindir, LAMMPS_POTENTIALS=potentials,
-               OMP_NUM_THREADS="1", OMPI_MCA_rmaps_base_oversubscribe="1")
-    cmd = ["mpirun", "--oversubscribe", "-np", "2", lmp, "-in", SCRIPT, "-var", "data", data,
-           "-var", "out", out, "-log", os.path.join(out, "log.lammps"), "-screen", "none",
-           "-var", "slide", "0.6", "-var", "V", "20", "-var", "nout", "50", *var]
-    if os.geteuid() == 0:
-        cmd.insert(1, "--allow-run-as-root")
-    return subprocess.run(cmd, env=env, cwd=out, stdin=subprocess.DEVNULL, capture_output=True,
-                          text=True, timeout=600)
+    return run_input(lmp, plugindir, potentials, SCRIPT, out,
+                     ["-var", "data", data, "-var", "slide", "0.6", "-var", "V", "20", "-var",
+                      "nout", "50", *var], nprocs=2)
 
 
 with tempfile.TemporaryDirectory() as top:
