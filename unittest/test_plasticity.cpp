@@ -295,6 +295,36 @@ TEST_F(Thermoplastic, PlasticHeatIsBetaTimesThePlasticWork)
   EXPECT_GT(eval("f_sph[3]"), 0.0);
 }
 
+// with heat dissipated the viscous heat of a block with random velocities (elastic, periodic)
+// rises the thermal energy sum m H(T) by fix tribo/sph's running total of it (f_sph[5]; the
+// conduction the uneven heating starts cancels pair by pair); 0 with the paper's heat rule.
+// A bookkeeping identity of the two styles' plumbing, not a physics check
+TEST_F(Thermoplastic, ViscousHeatIsItsRunningTotal)
+{
+  lattice();
+  cmds({"pair_style tribo/sph viscosity 1 1 heat dissipated", "pair_coeff 1 1 7.86 1.075e8 5.25e7",
+        "fix sph all tribo/sph", "fix heat all tribo/heat Fe.thermal",
+        "set group all temperature 300", "velocity all create 1.0 4928 dist gaussian",
+        "velocity all scale 3.0e6", "timestep 3e-5", "run 0 post no"});
+  const double h0 = eval("f_heat[1]");
+  cmd("run 200 post no");
+  const double q = eval("f_sph[5]");
+  EXPECT_GT(q, 0.0);
+  // (fix tribo/heat integrates T with Cp of the step's temperatures, sum m H(T) follows the
+  // heat to second order in the step: measured 2.5e-8 over 200 steps)
+  EXPECT_NEAR(eval("f_heat[1]") - h0, q, 1e-7 * q);
+  // kept in restart files
+  cmd("write_restart viscous_heat.restart");
+  close();
+  open();
+  cmds({"read_restart viscous_heat.restart", "fix sph all tribo/sph",
+        "fix heat all tribo/heat Fe.thermal", "run 0 post no"});
+  EXPECT_EQ(eval("f_sph[5]"), q);
+  cmds({"pair_style tribo/sph viscosity 1 1", "pair_coeff 1 1 7.86 1.075e8 5.25e7",
+        "run 20 post no"});
+  EXPECT_EQ(eval("f_sph[5]"), q) << "the paper's rule: no dissipated total grows";
+}
+
 // Johnson-Cook at and past the melting point (T* -> 1): a compressed periodic lattice with a
 // stress set far above yield ends its run with the deviatoric stress returned to zero (a
 // melted atom carries pressure only), and at T* just below 1 to the tiny yield stress left,

@@ -13,7 +13,7 @@ import sys
 import numpy as np
 
 COLUMNS = ("step dist ffric load mu Ar touch slip wd wl dke dpe de dth wp cw qslip tmaxs "
-           "tmaxb tsl tsb").split()
+           "tmaxb tsl tsb qvisc").split()
 BETA = 0.9    # the Taylor-Quinney fraction of pair tribo/sph's default
 
 
@@ -55,7 +55,7 @@ def summary(rundir, skip=0.25, nblock=5):
     end = {k: v[-1] for k, v in d.items()}
     wd, wl = end["wd"], end["wl"]
     stored = end["dke"] + end["dpe"] + end["de"]
-    heat_booked = end["qslip"] + BETA * end["wp"]
+    heat_booked = end["qslip"] + BETA * end["wp"] + end["qvisc"]
     dt_sl = d["tsl"] - d["tsl"][0]
     dt_sb = d["tsb"] - d["tsb"][0]
     return {
@@ -67,9 +67,11 @@ def summary(rundir, skip=0.25, nblock=5):
         # drive + load work against kinetic + contact potential + internal energy
         "budget": (wd + wl - stored) / wd,
         # the thermal energy from the temperatures against the heat booked by the sources
+        # (slip, plastic, viscous)
         "heat_check": (end["dth"] - heat_booked) / end["dth"],
         "slip_share": end["qslip"] / heat_booked,
         "plastic_share": BETA * end["wp"] / heat_booked,
+        "viscous_share": end["qvisc"] / heat_booked,
         "cold_work_share": end["cw"] / wd,
         "heat_of_work": end["dth"] / wd,
         "dTmax_slider": float(np.max(d["tmaxs"])) - p["T0"],

@@ -42,6 +42,8 @@ enum { COMM_STRESS = 1, COMM_HEAT = 2, COMM_TEMP = 4, COMM_PLASTIC = 8 };
 // restart layout: the first value is the rate flag, plus this marker where the plastic
 // totals follow (files before them hold the flag alone)
 static constexpr double RESTART_PLASTIC = 10.0;
+// files from here on hold the dissipated heat's running total too
+static constexpr double RESTART_DISSIPATED = 20.0;
 
 /* ---------------------------------------------------------------------- */
 
@@ -83,10 +85,10 @@ FixTriboSPH::FixTriboSPH(LAMMPS *lmp, int narg, char **arg) :
   time_integrate = move;
   restart_global = 1;
   vector_flag = 1;
-  size_vector = 4;
+  size_vector = 5;
   global_freq = 1;
   extvector = -1;    // energies extensive, CFL time step intensive
-  extlist = new int[4]{1, 0, 1, 1};
+  extlist = new int[5]{1, 0, 1, 1, 1};
   comm_forward = 11;    // rho, S (6), T, kappa, eps_p and its rate
   propid = std::string(id) + "_STATE";
   rateid = std::string(id) + "_RATES";
@@ -470,6 +472,24 @@ void FixTriboSPH::setup(int /*vflag*/)
   }
   // (the state was checked in setup_pre_force, for every atom the pairs read)
   rates.setup([this] { store_rates(); });
+  count_dissipated(true);
+}
+
+/* ----------------------------------------------------------------------
+   the running total of the heat the solid dissipates (artificial viscosity: with heat
+   dissipated, what dqdt holds; its conduction part cancels pair by pair), by the rule the
+   temperature is integrated with
+------------------------------------------------------------------------- */
+
+void FixTriboSPH::count_dissipated(bool setup)
+{
+  if (!has_materials() || !mat.dissipated) return;
+  const int *mask = atom->mask;
+  double mine = 0.0, all;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (mask[i] & groupbit) mine += atom_mass(atom, i) * dqdt[i];
+  MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  dissipated.add(all, dtv, setup);
 }
 
 /* ----------------------------------------------------------------------
@@ -541,6 +561,7 @@ void FixTriboSPH::final_integrate()
   }
   if (stress && plastic_on()) plastic_return();
   store_rates();
+  count_dissipated(false);
   check_state(false);
   if (has_materials() && mat.thermal) check_tables();
 }
@@ -733,6 +754,7 @@ double FixTriboSPH::compute_vector(int n)
   if (n == 1) return cfl_estimate();
   if (n == 2) return plastic_work;
   if (n == 3) return cold_work;
+  if (n == 4) return dissipated.total;
   const double *e = internal_energy();
   const int *mask = atom->mask;
   double mine = 0.0, all;
@@ -747,20 +769,24 @@ double FixTriboSPH::compute_vector(int n)
 void FixTriboSPH::write_restart(FILE *fp)
 {
   if (comm->me == 0) {
-    const double list[3] = {rates.flag() + RESTART_PLASTIC, plastic_work, cold_work};
+    double list[6] = {rates.flag() + RESTART_DISSIPATED, plastic_work, cold_work};
+    dissipated.pack(list + 3);
     const int size = sizeof(list);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 3, fp);
+    fwrite(list, sizeof(double), 6, fp);
   }
 }
 
 void FixTriboSPH::restart(char *buf)
 {
   const auto *list = (double *) buf;
+  const bool heat_total = list[0] >= RESTART_DISSIPATED;
   const bool totals = list[0] >= RESTART_PLASTIC;
-  rates.restore(totals ? list[0] - RESTART_PLASTIC : list[0]);
+  const double marker = heat_total ? RESTART_DISSIPATED : (totals ? RESTART_PLASTIC : 0.0);
+  rates.restore(list[0] - marker);
   plastic_work = totals ? list[1] : 0.0;
   cold_work = totals ? list[2] : 0.0;
+  if (heat_total) dissipated.unpack(list + 3);
 }
 
 /* ---------------------------------------------------------------------- */

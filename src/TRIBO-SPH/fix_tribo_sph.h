@@ -177,6 +177,7 @@ class FixTriboSPH : public Fix {
   int irho, ie, is, idrho0, ide0, ids0, if0, iep, iepr;
   std::string propid, rateid, plasticid;
   double plastic_work, cold_work;    // running totals over the group
+  TriboSPH::RunningTotal dissipated;  // the heat the solid dissipated so far (heat dissipated)
   TriboSPH::PropertyFixes props;
   TriboSPH::RateMemory rates;
 
@@ -203,6 +204,7 @@ class FixTriboSPH : public Fix {
   void check_tables();
   void check_state(bool all_read);
   void set_timestep(double);
+  void count_dissipated(bool setup);
 };
 
 }    // namespace LAMMPS_NS
