@@ -18,7 +18,7 @@ from . import jaeger, rough, rough_scene
 # iron at 300 K (potentials/Fe.thermal: kappa 80.2 W/(m K), Cp 450.2 J/(kg K)), SI
 K_IRON, CP_IRON, RHO_IRON = 80.2, 450.2, 7870.0
 KAPPA_IRON = K_IRON / (RHO_IRON * CP_IRON)
-E_IRON, NU_IRON = 9 * 166.2e9 * 81.47e9 / (3 * 166.2e9 + 81.47e9), None
+E_IRON = 9 * 166.2e9 * 81.47e9 / (3 * 166.2e9 + 81.47e9)
 SIGMA_Y0 = 175e6    # Johnson-Cook's A, Pa
 
 
@@ -133,7 +133,8 @@ def tables(top):
                " (K) |")
     out.append("| --- " * 13 + "|")
     for name, s in runs.items():
-        ph = s["P_MPa"] * 1e-3 / (h_dyn if True else h_sta)
+        # the hardness at the punch's rate (10 m/s), the rate of the slide's junctions
+        ph = s["P_MPa"] * 1e-3 / h_dyn
         pa = persson_area(s["P_MPa"] * 1e6, slope)
         out.append(f"| {name} | {s['P_MPa']:.0f} | {s['V']:.0f} | {s['T0']:.0f} | "
                    f"{s['mu']:.3f} +- {s['mu_se']:.3f} | {s['Ar_fraction']:.3f} | {ph:.3f} | "

@@ -89,7 +89,12 @@ PairTriboContact::~PairTriboContact()
   if (lmp->update) {
     for (const auto &id : {std::string(HISTORY_ID), dummy_id()})
       if (modify->get_fix_by_id(id)) modify->delete_fix(id);
-    props.release(lmp, "Pair style tribo/contact", !force->pair_map->count("tribo/contact"));
+    // (plugin_clear deletes a pair_style hybrid when it unloads the first of its sub-styles,
+    // so that a package's pair style missing from the map means it is being unloaded)
+    bool unloading = false;
+    for (const char *style : {"tribo/sph", "tribo/interface", "tribo/contact"})
+      if (!force->pair_map->count(style)) unloading = true;
+    props.release(lmp, "Pair style tribo/contact", unloading);
   }
   if (allocated) {
     memory->destroy(setflag);
