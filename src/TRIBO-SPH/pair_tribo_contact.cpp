@@ -49,7 +49,7 @@ static constexpr int NHISTORY = 6;
 PairTriboContact::PairTriboContact(LAMMPS *lmp) :
     Pair(lmp), conduction_flag(0), dist(nullptr), area(nullptr), kn_set(nullptr),
     kt_set(nullptr), tau_set(nullptr), part(nullptr), kn(nullptr), kt(nullptr), cut(nullptr),
-    cond_on(0), fix_sph(nullptr), fix_history(nullptr), iqslip(-1), incontact(-1),
+    cond_on(0), tau_yield(0), fix_sph(nullptr), fix_history(nullptr), iqslip(-1), incontact(-1),
     comm_stage(STAGE_COUNT)
 {
   restartinfo = 1;
@@ -243,6 +243,7 @@ void PairTriboContact::init_style()
     fix_sph->set_contact_conduction(this, cond_on != 0);
   }
   neighbor->add_request(this, NeighConst::REQ_HISTORY);
+  tau_yield = 0;    // (init_one sets it where a pair of types takes tau from the yield stress)
 
   // the history fix takes the placeholder's place at the first run; a history fix that is
   // gone (an unfix) would lose every stick displacement: that is an error, not a fresh start
@@ -297,6 +298,7 @@ double PairTriboContact::init_one(int i, int j)
   kn[i][j] = (kn_set[i][j] == AUTO) ? series(false) : kn_set[i][j];
   kt[i][j] = (kt_set[i][j] == AUTO) ? series(true) : kt_set[i][j];
   if (tau_set[i][j] == AUTO) {
+    tau_yield = 1;
     const bool plastic = with_material && (fix_sph->materials().model[i].plastic() ||
                                            fix_sph->materials().model[j].plastic());
     if (!plastic)
@@ -334,11 +336,7 @@ void PairTriboContact::compute(int eflag, int vflag)
   std::fill(qslip, qslip + nzero, 0.0);
   count_contacts();
 
-  bool yield = false;
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++)
-      if (setflag[i][j] && tau_set[i][j] == AUTO) yield = true;
-  const int key = (((evflag ? 1 : 0) * 2 + (force->newton_pair ? 1 : 0)) * 2 + (yield ? 1 : 0)) *
+  const int key = (((evflag ? 1 : 0) * 2 + (force->newton_pair ? 1 : 0)) * 2 + tau_yield) *
           2 + (cond_on ? 1 : 0);
   double mine[3] = {0.0, 0.0, 0.0};    // slip heat power, touching and slipping pairs owned here
   TriboSPH::dispatch<16>(key, [&](auto k) {
@@ -427,21 +425,20 @@ void PairTriboContact::eval(double *sums)
       const double d = dist[itype][jtype];
       double q = 0.0;
 
-      // the history is that of this pair: a partner's other periodic image (fix
-      // neigh/history matches partners by ID) was not at dx_last one step ago
+      // du: the change of dx since the last step, 0 for a contact that starts in this step
+      // (it starts unstrained).  The history is that of this pair: a partner's other
+      // periodic image (fix neigh/history matches partners by ID) was not at dx_last
       double *dxlast = xi + 3;
+      double du[3] = {0.0, 0.0, 0.0};
       if (touch[jj]) {
-        const double dd[3] = {dx[0] - dxlast[0], dx[1] - dxlast[1], dx[2] - dxlast[2]};
-        if (dd[0] * dd[0] + dd[1] * dd[1] + dd[2] * dd[2] > skinsq) {
+        for (int a = 0; a < 3; a++) du[a] = dx[a] - dxlast[a];
+        if (du[0] * du[0] + du[1] * du[1] + du[2] * du[2] > skinsq) {
           touch[jj] = 0;
           for (int a = 0; a < NHISTORY; a++) xi[a] = 0.0;
+          du[0] = du[1] = du[2] = 0.0;
         }
       }
       if (rsq < d * d && rsq > 0.0) {
-        // a contact that starts in this step starts unstrained
-        const double du[3] = {touch[jj] ? dx[0] - dxlast[0] : 0.0,
-                              touch[jj] ? dx[1] - dxlast[1] : 0.0,
-                              touch[jj] ? dx[2] - dxlast[2] : 0.0};
         double tau = tau_set[itype][jtype];
         if (TAU && tau == AUTO) tau = MIN(shear_yield(i), shear_yield(j));
         // the pair's share of the particles' area: A 2 / (n_i + n_j)
@@ -468,7 +465,6 @@ void PairTriboContact::eval(double *sums)
       } else if (touch[jj]) {
         // an opening contact gives up its stored tangential energy (a setup keeps it)
         if (update_xi) {
-          const double du[3] = {dx[0] - dxlast[0], dx[1] - dxlast[1], dx[2] - dxlast[2]};
           q = TriboSPH::contact_release(kt[itype][jtype], xi, du);
           touch[jj] = 0;
         }

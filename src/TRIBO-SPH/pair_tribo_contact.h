@@ -64,6 +64,7 @@ class PairTriboContact : public Pair, public TriboSPH::HubClient {
 
   TriboSPH::RunningTotal qtotal;    // slip heat so far (all ranks)
   int cond_on;
+  int tau_yield;    // some pair of types takes tau from the yield stress
   FixTriboSPH *fix_sph;
   class FixNeighHistory *fix_history;
   TriboSPH::PropertyFixes props;
