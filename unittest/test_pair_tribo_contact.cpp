@@ -458,7 +458,7 @@ TEST_F(ContactEnergy, ConservedToSecondOrderInDt)
     open();
     EXPECT_GT(heat2, 0.05) << "skin " << skin << ": the contacts slipped";
     EXPECT_LT(fine, 2e-5) << "skin " << skin;
-    // 16 for dt^2, 4 for dt (measured: 8 and 6; a chaotic slide leaves a floor near 5e-6)
+    // 16 for dt^2, 4 for dt (a chaotic slide leaves a floor near 5e-6)
     EXPECT_GT(coarse, 4.0 * fine) << "skin " << skin << ": convergence in dt";
   }
 }

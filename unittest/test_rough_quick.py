@@ -9,12 +9,13 @@ Physics checks:
   loads;
 - the energy budget: drive work + work of the load = kinetic + contact potential + internal
   energy of the SPH solids, to 1 % of the drive work;
-- the heat: the thermal energy from the temperatures (fix tribo/heat, sum m H(T)) against
-  the heat the sources booked (the contact's slip heat + beta times the plastic work + the
-  viscous heat of fix tribo/sph's running total), to 1 %;
 - the real contact area grows with the load (3 times the load: a larger area by more than
   its scatter).
-Bookkeeping (by construction): the slip heat is >= 0 and never falls."""
+Bookkeeping (the styles' plumbing, not physics):
+- the thermal energy from the temperatures (fix tribo/heat, sum m H(T)) against the heat the
+  sources booked (the contact's slip heat + beta times the plastic work + the viscous heat of
+  fix tribo/sph's running total), to 1 %: the heat reaches the temperatures, once;
+- the slip heat is >= 0 and never falls (by construction)."""
 import os
 import sys
 import tempfile

@@ -157,8 +157,7 @@ def bodies(a, nx, ny, sub_layers, slider_layers, h_sub, h_slider, gap, shift=(0.
             for k in range(k0[i, j], ktop + 1):
                 pos.append(((i + shift[0]) * a, (j + shift[1]) * a, k * a))
                 typ.append(TOP if k == ktop else SLIDER)
-    pos, typ = np.array(pos), np.array(typ)
-    return pos, typ
+    return np.array(pos), np.array(typ)
 
 
 def close_gap(pos, typ, target, length_x, length_y):
@@ -167,9 +166,9 @@ def close_gap(pos, typ, target, length_x, length_y):
     bodies just touch."""
     from scipy.spatial import cKDTree
     sub = pos[typ <= SUBSTRATE]
-    box = [length_x, length_y, 1e300]
+    # (cKDTree's periodic box needs a length along z too: one far beyond the bodies)
     tree = cKDTree(np.column_stack([sub[:, 0] % length_x, sub[:, 1] % length_y, sub[:, 2]]),
-                   boxsize=box[:2] + [np.ptp(pos[:, 2]) * 10 + 1.0])
+                   boxsize=[length_x, length_y, 10.0 * np.ptp(pos[:, 2]) + 1.0])
     slider = typ >= SLIDER
     for _ in range(50):
         sl = pos[slider]

@@ -85,12 +85,17 @@ def summary(rundir, skip=0.25, nblock=5):
     }
 
 
-def patches(dumpfile, a, lx, slider_type=3):
-    """The contact patches of the last snapshot of contact.dump: the runs of touching slider
+def snapshots(dumpfile):
+    """The snapshots of a dump file, each the text after its ITEM: TIMESTEP line."""
+    with open(dumpfile) as f:
+        return f.read().split("ITEM: TIMESTEP")[1:]
+
+
+def patches(snapshot, a, lx, slider_type=3):
+    """The contact patches of one snapshot of contact.dump: the runs of touching slider
     columns along x (periodic), as (centre x, width) in the dump's length units.  For a
     ridged slab (the same profile along y) each patch is a band along y."""
-    with open(dumpfile) as f:
-        lines = f.read().split("ITEM: TIMESTEP")[-1].split("\n")
+    lines = snapshot.split("\n")
     start = next(k for k, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
     cols = lines[start].split()[2:]
     rows = np.array([list(map(float, l.split())) for l in lines[start + 1:] if l.strip()])

@@ -60,15 +60,8 @@ def persson_area(p, slope, modulus=E_IRON, nu=0.29):
 
 def patch_half_width(rundir, a, lx):
     """Mean half-width (um) of the contact patches over the snapshots of contact.dump."""
-    path = os.path.join(rundir, "contact.dump")
-    text = open(path).read().split("ITEM: TIMESTEP")[1:]
-    widths = []
-    for k, snap in enumerate(text):
-        tmp = path + ".one"
-        with open(tmp, "w") as f:
-            f.write("ITEM: TIMESTEP" + snap)
-        widths += [w for _, w in rough_scene.patches(tmp, a, lx)]
-        os.remove(tmp)
+    widths = [w for snap in rough_scene.snapshots(os.path.join(rundir, "contact.dump"))
+              for _, w in rough_scene.patches(snap, a, lx)]
     return 0.5 * float(np.mean(widths)) if widths else float("nan")
 
 
@@ -104,10 +97,6 @@ def collect(top):
             except (ValueError, IndexError):
                 continue
     return runs
-
-
-def fmt(x, digits=3):
-    return f"{x:.{digits}g}" if isinstance(x, float) else str(x)
 
 
 def tables(top):
