@@ -1,14 +1,18 @@
 #!/usr/bin/python3
 """Tests of python/tribo_sph/rough.py, the self-affine rough faces and the data file of two
 rough bodies: the rms and the spectrum against the requested ones (the power-law exponent
-fitted inside the band, no power outside it), the seed, the bodies' gap, bad parameters.
+fitted inside the band, no power outside it), the seed, the bodies' gap, bad parameters,
+hostile command lines (refused with exit 2 and one line, before anything is made).
 
     cd /work/main && PYTHONPATH=python /usr/bin/python3 unittest/test_rough.py
 
 Ends with a line 'N passed, N failed' and exits non-zero on any failure."""
 
 import io
+import math
 import os
+import resource
+import subprocess
 import sys
 import tempfile
 import unittest
@@ -133,8 +137,198 @@ class BadParameters(unittest.TestCase):
         self.assertFalse(os.path.exists("x.data"))
 
 
+# the reproducer's bodies: 16 x 4 columns at a = 0.5 (the face's period nx a = 8), 3 layers
+# each (rms and slider rms at most (3 - 1) a = 1), gap in (sqrt(3)/2 a, nx a] = (0.433, 8]
+BASE_ARGS = ["--a", "0.5", "--nx", "16", "--ny", "4", "--ridged", "--long", "8", "--short",
+             "2", "--rms", "0.25", "--sub-layers", "3", "--slider-layers", "3"]
+
+
+def run_main(args, output=None):
+    """rough.main on BASE_ARGS + args in a fresh directory: (rc, stderr, whether the output
+    was written)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        out = os.path.join(tmp, "out.data") if output is None else output
+        err = io.StringIO()
+        with redirect_stderr(err), redirect_stdout(io.StringIO()):
+            rc = rough.main([out] + BASE_ARGS + args)
+        return rc, err.getvalue(), os.path.exists(out)
+
+
+def run_command(args, timeout=60):
+    """The command on BASE_ARGS + args in a child of at most 2 GB address space (a refusal
+    needs far less; today's code ran out of it, or hung, and the timeout ends that):
+    (rc, stderr, whether the output was written); rc None on the timeout."""
+    env = dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1")
+    pkg = os.path.dirname(os.path.dirname(os.path.abspath(rough.__file__)))
+    env["PYTHONPATH"] = pkg + os.pathsep + env.get("PYTHONPATH", "")
+
+    def limit():
+        resource.setrlimit(resource.RLIMIT_AS, (2 << 30, 2 << 30))
+
+    with tempfile.TemporaryDirectory() as tmp:
+        out = os.path.join(tmp, "out.data")
+        try:
+            r = subprocess.run([sys.executable, "-m", "tribo_sph.rough", out] + BASE_ARGS + args,
+                               env=env, cwd=tmp, capture_output=True, text=True,
+                               timeout=timeout, preexec_fn=limit)
+        except subprocess.TimeoutExpired:
+            return None, "(timed out)", os.path.exists(out)
+        return r.returncode, r.stderr, os.path.exists(out)
+
+
+class HostileInput(unittest.TestCase):
+    """Every refusal: exit 2, one line on stderr naming the option and the value, no file."""
+
+    def assertRefused(self, rc, err, written, option, value, args):
+        lines = err.strip().split("\n")
+        self.assertEqual(rc, 2, f"{args}: rc {rc}, {err[-300:]}")
+        self.assertNotIn("Traceback", err, args)
+        self.assertEqual(len(lines), 1, f"{args}: {err}")
+        self.assertTrue(lines[0].startswith("tribo_sph.rough: "), f"{args}: {err}")
+        self.assertIn(option, lines[0], args)
+        self.assertIn(value, lines[0], args)
+        self.assertFalse(written, f"{args}: the file was written")
+
+    def test_the_reproducer_runs(self):
+        rc, err, written = run_main([])
+        self.assertEqual(rc, 0, err)
+        self.assertTrue(written)
+
+    def test_non_finite_and_out_of_range_numbers(self):
+        # (arguments, the option the line names, the value it shows)
+        cases = [
+            # the gap: today 0 and -1 drive the slider into the substrate, nan writes NaN
+            # box bounds; sqrt(3)/2 a = 0.433 and nx a = 8 bound it
+            (["--gap", "0"], "--gap", "0.0"), (["--gap", "-1"], "--gap", "-1.0"),
+            (["--gap", "nan"], "--gap", "nan"), (["--gap", "0.43"], "--gap", "0.43"),
+            (["--gap", "8.5"], "--gap", "8.5"),
+            (["--rms", "inf"], "--rms", "inf"), (["--rms", "nan"], "--rms", "nan"),
+            (["--rms", "0"], "--rms", "0.0"), (["--rms", "-0.1"], "--rms", "-0.1"),
+            (["--rms", "1.5"], "--rms", "1.5"),
+            # inside (0, 1] but its valleys cut through the substrate's 3 layers
+            (["--rms", "0.9"], "--rms", "0.9"),
+            (["--slider-rms", "nan"], "--slider-rms", "nan"),
+            (["--slider-rms", "inf"], "--slider-rms", "inf"),
+            (["--slider-rms", "-1"], "--slider-rms", "-1.0"),
+            (["--slider-rms", "1.5"], "--slider-rms", "1.5"),
+            (["--a", "nan"], "--a", "nan"), (["--a", "inf"], "--a", "inf"),
+            (["--a", "0"], "--a", "0.0"), (["--a", "-0.5"], "--a", "-0.5"),
+            (["--a", "1e300"], "--a", "1e+300"),
+            (["--hurst", "nan"], "--hurst", "nan"), (["--hurst", "inf"], "--hurst", "inf"),
+            (["--hurst", "0"], "--hurst", "0.0"), (["--hurst", "1"], "--hurst", "1.0"),
+            (["--hurst", "-0.5"], "--hurst", "-0.5"),
+            (["--long", "nan"], "--long", "nan"), (["--long", "inf"], "--long", "inf"),
+            (["--long", "0"], "--long", "0.0"), (["--long", "9"], "--long", "9.0"),
+            (["--short", "nan"], "--short", "nan"), (["--short", "inf"], "--short", "inf"),
+            (["--short", "0"], "--short", "0.0"), (["--short", "0.5"], "--short", "0.5"),
+            (["--rho0", "nan"], "--rho0", "nan"), (["--rho0", "inf"], "--rho0", "inf"),
+            (["--rho0", "0"], "--rho0", "0.0"), (["--rho0", "-7.86"], "--rho0", "-7.86"),
+            (["--temperature", "nan"], "--temperature", "nan"),
+            (["--temperature", "inf"], "--temperature", "inf"),
+            (["--temperature", "0"], "--temperature", "0.0"),
+            (["--temperature", "-300"], "--temperature", "-300.0"),
+            (["--ny", "0"], "--ny", "0"), (["--nx", "1"], "--nx", "1"),
+            (["--seed", "-1"], "--seed", "-1"), (["--sub-layers", "1"], "--sub-layers", "1"),
+            (["--slider-layers", "0"], "--slider-layers", "0"),
+            (["--face-grid", "1"], "--face-grid", "1"),
+            (["--max-atoms", "0"], "--max-atoms", "0"),
+            # the reproducer's bodies have 440 atoms: counted before they are made
+            (["--max-atoms", "439"], "--max-atoms", "439"),
+        ]
+        for args, option, value in cases:
+            with self.subTest(args=args):
+                self.assertRefused(*run_main(args), option, value, args)
+
+    def test_the_ranges_are_named(self):
+        for args, allowed in ((["--gap", "0"], "(0.433013, 8]"),
+                              (["--rms", "1.5"], "(0, (--sub-layers - 1) --a = 1]"),
+                              (["--seed", "-1"], "from 0 to"),
+                              (["--temperature", "0"], "> 0"),
+                              (["--short", "0.5"], "1, to the face's period nx a = 8")):
+            with self.subTest(args=args):
+                rc, err, _ = run_main(args)
+                self.assertEqual(rc, 2, err)
+                self.assertIn(allowed, err)
+
+    def test_the_smallest_gap_keeps_the_slider_out_of_the_substrate(self):
+        # just above sqrt(3)/2 a: accepted, the closest pair that far apart, and no slider
+        # particle below the top of a substrate column next to it
+        a, nx, ny = 0.5, 16, 4
+        gap = 0.87 * a
+        for seed in range(1, 6):
+            with tempfile.TemporaryDirectory() as tmp:
+                out = os.path.join(tmp, "out.data")
+                with redirect_stdout(io.StringIO()):
+                    rc = rough.main([out] + BASE_ARGS + ["--gap", str(gap), "--seed",
+                                                         str(seed), "--rms", "0.4"])
+                self.assertEqual(rc, 0)
+                with open(out) as f:
+                    text = f.read()
+            rows = text.split("Atoms # atomic\n\n")[1].split("\n\n")[0].split("\n")
+            atoms = np.array([r.split() for r in rows], float)
+            typ, pos = atoms[:, 1].astype(int), atoms[:, 2:5]
+            sub, sl = pos[typ <= rough.SUBSTRATE], pos[typ >= rough.SLIDER]
+            box = [nx * a, ny * a, 1e6]
+            tree = cKDTree(np.column_stack([sub[:, 0] % box[0], sub[:, 1] % box[1],
+                                            sub[:, 2]]), boxsize=box)
+            d, _ = tree.query(np.column_stack([sl[:, 0] % box[0], sl[:, 1] % box[1],
+                                               sl[:, 2]]))
+            self.assertAlmostEqual(d.min(), gap, places=6)
+            top = np.full((nx, ny), -np.inf)
+            np.maximum.at(top, (np.rint(sub[:, 0] / a).astype(int),
+                                np.rint(sub[:, 1] / a).astype(int)), sub[:, 2])
+            i0 = np.rint(sl[:, 0] / a - 0.5).astype(int)
+            j0 = np.rint(sl[:, 1] / a - 0.5).astype(int)
+            beside = np.max([top[(i0 + di) % nx, (j0 + dj) % ny] for di in (0, 1)
+                             for dj in (0, 1)], axis=0)
+            self.assertTrue(np.all(sl[:, 2] > beside + 1e-9), f"seed {seed}")
+
+    def test_outputs_that_cannot_be_written(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            missing = os.path.join(tmp, "no", "such", "out.data")
+            self.assertRefused(*run_main([], output=missing), "output", missing, "missing")
+            rc, err, _ = run_main([], output=tmp)
+            self.assertRefused(rc, err, False, "output", tmp, "a directory")
+
+    def test_the_command_refuses_before_it_hangs_or_allocates(self):
+        # today: --gap 0 is written silently, --gap 1e300 and inf hang, --rms 1e6 and the
+        # huge grids and layers run out of memory with a traceback
+        for args, option, value in ((["--gap", "0"], "--gap", "0.0"),
+                                    (["--gap", "1e300"], "--gap", "1e+300"),
+                                    (["--gap", "inf"], "--gap", "inf"),
+                                    (["--rms", "1e6"], "--rms", "1000000.0"),
+                                    (["--nx", "100000", "--ny", "100000"], "--max-atoms",
+                                     "100000"),
+                                    # a limit raised beyond the memory (here 2 GB)
+                                    (["--nx", "100000", "--ny", "100000", "--max-atoms",
+                                      str(10 ** 12)], "out of memory", "--max-atoms"),
+                                    (["--sub-layers", "100000000"], "--sub-layers",
+                                     "100000000")):
+            with self.subTest(args=args):
+                self.assertRefused(*run_command(args), option, value, args)
+
+    def test_a_float_for_an_integer_is_an_argparse_error(self):
+        rc, err, written = run_command(["--sub-layers", "1e8"])
+        self.assertEqual(rc, 2, err)
+        self.assertIn("argument --sub-layers: invalid int value: '1e8'", err)
+        self.assertFalse(written)
+
+    def test_the_library_refuses_too(self):
+        with self.assertRaisesRegex(rough.RoughError, "rms"):
+            rough.self_affine(32, 32.0, 0.8, math.inf, 16.0, 2.0, seed=1)
+        a, nx, ny = 0.5, 16, 4
+        h = np.zeros((nx, ny))
+        with self.assertRaisesRegex(rough.RoughError, "max-atoms 100"):
+            rough.bodies(a, nx, ny, 3, 3, h, h, a, max_atoms=100)
+        deep = h.copy()
+        deep[3, 1] = -1.2
+        with self.assertRaisesRegex(rough.RoughError, "dips to 1.2"):
+            rough.bodies(a, nx, ny, 3, 3, deep, h, a)
+
+
 if __name__ == "__main__":
     result = unittest.main(exit=False, verbosity=1).result
-    failed = len(result.failures) + len(result.errors)
+    # tests, not subtests (a failing subtest reports its test case as test_case)
+    failed = len({getattr(t, "test_case", t).id() for t, _ in result.failures + result.errors})
     print(f"{result.testsRun - failed} passed, {failed} failed")
     sys.exit(1 if failed else 0)
