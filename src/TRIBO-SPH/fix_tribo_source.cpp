@@ -130,6 +130,15 @@ void FixTriboSource::init()
 void FixTriboSource::setup(int vflag)
 {
   TriboSPH::setup_post_force(lmp, this, vflag, ilevel_respa);
+  // a source off the box (along a non-periodic dimension) or off the group heats nothing
+  if (power_now == 0.0 && flux != 0.0 && comm->me == 0) {
+    const double t = elapsed() - tstart;
+    error->warning(FLERR, "Fix tribo/source {}: the source, centred at ({:.6g}, {:.6g}, {:.6g}), "
+                          "heats no atom of group {} at the start of the run; check its origin "
+                          "against the box and the group",
+                   id, origin[0] + vel[0] * t, origin[1] + vel[1] * t, origin[2] + vel[2] * t,
+                   group->names[igroup]);
+  }
 }
 
 void FixTriboSource::post_force_respa(int vflag, int ilevel, int /*iloop*/)
@@ -149,8 +158,8 @@ void FixTriboSource::post_force(int /*vflag*/)
   const double t = elapsed() - tstart;
   double centre[3] = {origin[0] + vel[0] * t, origin[1] + vel[1] * t, origin[2] + vel[2] * t};
   // into the periodic box, so that the distances below are one image away however far the
-  // source has travelled
-  domain->remap(centre);
+  // source has travelled (in O(1): a loop over box lengths never ends for a far centre)
+  TriboSPH::wrap_into_box(domain, centre);
   const double p = flux * area;
   // the extent of an atom across the band: in 2d A is a length
   const double side = (domain->dimension == 2) ? area : sqrt(area);
@@ -160,7 +169,7 @@ void FixTriboSource::post_force(int /*vflag*/)
     qatom[i] = 0.0;
     if (!(mask[i] & groupbit)) continue;
     double d[3] = {x[i][0] - centre[0], x[i][1] - centre[1], x[i][2] - centre[2]};
-    domain->minimum_image(d[0], d[1], d[2]);
+    TriboSPH::minimum_image(domain, d);
     double share;
     if (shape == BAND) {
       const double lo = std::max(d[axis] - 0.5 * side, -size);

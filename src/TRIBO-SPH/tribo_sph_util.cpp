@@ -7,6 +7,7 @@
 
 #include "comm.h"
 #include "compute.h"
+#include "domain.h"
 #include "error.h"
 #include "fix.h"
 #include "memory.h"
@@ -15,6 +16,7 @@
 #include "tokenizer.h"
 #include "update.h"
 
+#include <cmath>
 #include <cstring>
 #include <mpi.h>
 
@@ -214,4 +216,53 @@ bool TriboSPH::PropertyFixes::release(LAMMPS *lmp, const std::string &style, boo
   }
   created.clear();
   return kept;
+}
+
+/* ----------------------------------------------------------------------
+   periodic geometry by box fractions: s = h^-1 d (h^-1 upper triangular in LAMMPS's Voigt
+   order 0 xx, 1 yy, 2 zz, 3 yz, 4 xz, 5 xy; for an orthogonal box only the diagonal)
+------------------------------------------------------------------------- */
+
+static void box_fractions(const Domain *domain, const double *d, double *s)
+{
+  const double *hi = domain->h_inv;
+  s[0] = hi[0] * d[0] + hi[5] * d[1] + hi[4] * d[2];
+  s[1] = hi[1] * d[1] + hi[3] * d[2];
+  s[2] = hi[2] * d[2];
+}
+
+// d += h n: shifts by n[k] box vectors along each dimension
+static void shift_by_boxes(const Domain *domain, double *d, const double *n)
+{
+  const double *h = domain->h;
+  d[0] += h[0] * n[0] + h[5] * n[1] + h[4] * n[2];
+  d[1] += h[1] * n[1] + h[3] * n[2];
+  d[2] += h[2] * n[2];
+}
+
+void TriboSPH::wrap_into_box(const Domain *domain, double *x)
+{
+  const double rel[3] = {x[0] - domain->boxlo[0], x[1] - domain->boxlo[1],
+                         x[2] - domain->boxlo[2]};
+  double s[3], n[3];
+  box_fractions(domain, rel, s);
+  for (int k = 0; k < 3; k++) n[k] = domain->periodicity[k] ? -std::floor(s[k]) : 0.0;
+  shift_by_boxes(domain, x, n);
+}
+
+void TriboSPH::minimum_image(const Domain *domain, double *d)
+{
+  double s[3], n[3];
+  box_fractions(domain, d, s);
+  for (int k = 0; k < 3; k++) n[k] = domain->periodicity[k] ? -std::nearbyint(s[k]) : 0.0;
+  shift_by_boxes(domain, d, n);
+}
+
+bool TriboSPH::image_shift(const Domain *domain, const double *d)
+{
+  double s[3];
+  box_fractions(domain, d, s);
+  for (int k = 0; k < 3; k++)
+    if (domain->periodicity[k] && std::fabs(s[k]) >= 0.5) return true;
+  return false;
 }

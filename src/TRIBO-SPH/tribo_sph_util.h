@@ -15,6 +15,7 @@
 #include <vector>
 
 namespace LAMMPS_NS {
+class Domain;
 class Fix;
 class LAMMPS;
 
@@ -63,6 +64,18 @@ namespace TriboSPH {
         if (sum[s])
           for (int c = 0; c < width[s]; c++) sum[s][(bigint) width[s] * list[k] + c] += buf[m++];
   }
+
+  // Periodic geometry in O(1), whatever the distance, and independent of the signature of
+  // Domain's own helpers (which changed between LAMMPS versions).  In box fractions (lamda
+  // coordinates, orthogonal or triclinic) along the periodic dimensions:
+  // - wrap_into_box: a point into the primary box, by floor (Domain::remap loops once per
+  //   box length, which never ends for a point 1e17 away);
+  // - minimum_image: a difference vector to its shortest image;
+  // - image_shift: whether a difference vector is half a box length or more away from its
+  //   shortest image along some periodic dimension (a jump to another image of a partner).
+  void wrap_into_box(const Domain *domain, double *x);
+  void minimum_image(const Domain *domain, double *d);
+  bool image_shift(const Domain *domain, const double *d);
 
   // index of a double-valued custom per-atom vector (ncols 0) or array (ncols > 0)
   int custom_index(LAMMPS *lmp, const char *name, int ncols);
