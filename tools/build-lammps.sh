@@ -2,7 +2,7 @@
 # Build a stock LAMMPS with the PLUGIN package from Debian's source package and install it
 # into a cache outside the repository.  Prints the install prefix on its last line.
 #
-#   tools/build-lammps.sh [stable|unstable]
+#   tools/build-lammps.sh [--source-only] [stable|unstable]
 #
 # stable   : LAMMPS 4 Feb 2025, Debian 13 (trixie) source package 20250204+dfsg.1-2 (default)
 # unstable : LAMMPS 4 Jul 2026, Debian unstable (sid) source package 20260704+dfsg-2
@@ -10,8 +10,16 @@
 # The cache lives in ${TRIBO_SPH_CACHE:-$HOME/.cache/tribo-sph}/lammps-<version>-<options hash>;
 # a build is published there only after `make install` succeeded, so a failed build never
 # leaves a directory that looks complete.
+#
+# --source-only: no build: fetch, verify and unpack the source package only, and print on the
+# last line a directory with its src/ and cmake/ (tools/check-lammps-headers.sh compiles the
+# plugin against it): ${TRIBO_SPH_CACHE:-$HOME/.cache/tribo-sph}/lammps-source-<package version>,
+# kept there (published complete or not at all), or the copy in a completed build of that
+# package version.
 set -euo pipefail
 
+source_only=0
+if [ "${1:-}" = --source-only ]; then source_only=1; shift; fi
 flavour=${1:-stable}
 case "$flavour" in
   stable)   suite=trixie; pkgver=20250204+dfsg.1-2; lmpdate="4 Feb 2025" ;;
@@ -40,14 +48,32 @@ opts=(
 )
 key=$(printf '%s\n' "$pkgver" "${opts[@]}" "$(gcc -dumpversion)" | sha256sum | cut -c1-12)
 prefix=$cache/lammps-$upver-$key
+srccache=$cache/lammps-source-$pkgver
 
-if [ -f "$prefix/.complete" ]; then
+if [ $source_only = 1 ]; then
+  if [ -f "$srccache/.complete" ]; then
+    echo "build-lammps: using the cached source of LAMMPS $lmpdate in $srccache" >&2
+    echo "$srccache"
+    exit 0
+  fi
+  # a completed build of this package version (any options) keeps src/ and cmake/ too
+  for d in "$cache/lammps-$upver-"*; do
+    if [ -f "$d/.complete" ] && [ "$(head -n 1 "$d/.complete")" = "$pkgver" ] &&
+       [ -f "$d/share/lammps/src/lammpsplugin.h" ]; then
+      echo "build-lammps: using the source of LAMMPS $lmpdate in the cached build $d" >&2
+      echo "$d/share/lammps"
+      exit 0
+    fi
+  done
+elif [ -f "$prefix/.complete" ]; then
   echo "build-lammps: using cached LAMMPS $lmpdate in $prefix" >&2
   echo "$prefix"
   exit 0
 fi
 
-for tool in cmake ninja mpicxx gcc xz; do
+tools=(cmake ninja mpicxx gcc xz)
+if [ $source_only = 1 ]; then tools=(apt-get xz); fi
+for tool in "${tools[@]}"; do
   command -v $tool >/dev/null || { echo "build-lammps: '$tool' is missing; run tools/setup.sh as root first" >&2; exit 1; }
 done
 
@@ -56,7 +82,7 @@ done
 # whose signed Sources index lists the package
 mirrors=$("$(dirname "${BASH_SOURCE[0]}")/debian-mirror.sh" --all) || exit 1
 mkdir -p "$cache"
-work=$(mktemp -d "$cache/.build-$upver.XXXXXX")
+work=$(mktemp -d "$cache/.$([ $source_only = 1 ] && echo source || echo build)-$upver.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 
 # apt's own source download against a private sources list: the system's apt configuration
@@ -107,6 +133,21 @@ if [ -z "$cmakelists" ]; then
   exit 1
 fi
 srcdir=$(dirname "$(dirname "$cmakelists")")
+if [ $source_only = 1 ]; then
+  grep -q "\"$lmpdate\"" "$srcdir/src/version.h" ||
+    { echo "build-lammps: $orig's src/version.h does not say $lmpdate" >&2; exit 1; }
+  # src/ and cmake/ only (55 MB of the 465 MB tree)
+  mkdir "$work/pub"
+  mv "$srcdir/src" "$srcdir/cmake" "$work/pub/"
+  printf '%s\n' "$pkgver" > "$work/pub/.complete"
+  if ! mv -T "$work/pub" "$srccache" 2>/dev/null; then
+    # a run beside this one published it meanwhile, or an incomplete copy is in the way
+    if [ ! -f "$srccache/.complete" ]; then rm -rf "$srccache"; mv -T "$work/pub" "$srccache"; fi
+  fi
+  echo "build-lammps: unpacked the source of LAMMPS $lmpdate into $srccache" >&2
+  echo "$srccache"
+  exit 0
+fi
 echo "build-lammps: building LAMMPS $lmpdate with $jobs jobs (several minutes)" >&2
 cmake -S "$srcdir/cmake" -B "$work/build" -G Ninja -D "CMAKE_INSTALL_PREFIX=$prefix" "${opts[@]}" >&2
 cmake --build "$work/build" -j "$jobs" >&2

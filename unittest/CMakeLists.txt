@@ -163,6 +163,16 @@ endif()
 add_test(NAME test_debian_mirror COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_debian_mirror.sh
                                          ${CMAKE_SOURCE_DIR}/tools/debian-mirror.sh)
 
+# the plugin's sources, syntax only, against the headers of the newest LAMMPS (Debian
+# unstable's source package, fetched once into the cache of tools/build-lammps.sh: the network
+# on the first run), without building it: an API change there fails here, not at the release
+if(BUILD_MPI AND BUILD_OMP)
+  add_test(NAME lammps_newest_headers
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tools/check-lammps-headers.sh unstable)
+  set_tests_properties(lammps_newest_headers PROPERTIES LABELS network TIMEOUT 900
+    ENVIRONMENT "CXX=${CMAKE_CXX_COMPILER};TRIBO_SPH_ARCH=${TRIBO_SPH_ARCH};LAMMPS_SIZES=${LAMMPS_SIZES}")
+endif()
+
 # the Python tests import the analysis package python/tribo_sph (Debian's Python: numpy,
 # scipy, matplotlib)
 set(PYTHON_TEST_ENV "MPLBACKEND=Agg;PYTHONPATH=${CMAKE_SOURCE_DIR}/python")
