@@ -20,6 +20,9 @@ add_library(tribo_test_main STATIC test_main.cpp)
 target_link_libraries(tribo_test_main PUBLIC GTest::gtest MPI::MPI_CXX)
 
 set(TEST_ENV "OMP_NUM_THREADS=1;OMPI_MCA_rmaps_base_oversubscribe=1;LAMMPS_POTENTIALS=${CMAKE_SOURCE_DIR}/potentials")
+# the tests load the plugin under test themselves: LAMMPS must not auto-load another one from
+# the caller's LAMMPS_PLUGIN_PATH (which build/env.sh sets for one's own runs)
+set(TEST_ENV_MOD "LAMMPS_PLUGIN_PATH=unset:")
 
 # TRIBO_SPH_SANITIZE: the test executables are linked with the ASan and UBSan runtimes, but the
 # stock lmp is not: the tests that run it get a wrapper that preloads them into lmp only (so
@@ -54,7 +57,8 @@ if(TRIBO_SPH_SANITIZE)
   endif()
 endif()
 
-# add_tribo_test(name RANKS 1 2 SOURCES ...)
+# add_tribo_test(name RANKS 1 2 SOURCES ...): GoogleTest executables, label cpp (the suite that
+# tools/run-sanitized.sh runs under the sanitizers)
 # add_tribo_test(name [OWNMAIN] RANKS 1 2 SOURCES ... [ARGS ...] [SUFFIX s ENV var=value ...])
 # (SUFFIX names a second set of tests of the same executable, run with ENV added)
 function(add_tribo_test name)
@@ -101,6 +105,7 @@ function(add_tribo_test name)
     # the runs of one executable write the same scratch files (tables, restart files) in
     # this directory: under ctest -j they must not run at the same time
     set_tests_properties(${_t} PROPERTIES ENVIRONMENT "${TEST_ENV};${T_ENV}"
+                         ENVIRONMENT_MODIFICATION "${TEST_ENV_MOD}" LABELS cpp
                          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} RESOURCE_LOCK ${name})
   endforeach()
 endfunction()
@@ -114,6 +119,7 @@ set_source_files_properties(test_plugin.cpp PROPERTIES
                             COMPILE_DEFINITIONS "TRIBO_SPH_REQUIRED_ISA=\"${TRIBO_SPH_REQUIRED_ISA}\"")
 add_test(NAME test_plugin_mismatch COMMAND test_plugin --gtest_filter=PluginMismatch.*)
 set_tests_properties(test_plugin_mismatch PROPERTIES ENVIRONMENT "${TEST_ENV}"
+                     ENVIRONMENT_MODIFICATION "${TEST_ENV_MOD}" LABELS cpp
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 add_tribo_test(test_pair_tribo_sph RANKS 1 2 SOURCES test_pair_tribo_sph.cpp)
 add_tribo_test(test_fix_tribo_sph RANKS 1 2 SOURCES test_fix_tribo_sph.cpp)
@@ -123,6 +129,9 @@ add_tribo_test(test_hostile_input RANKS 1 2 SOURCES test_hostile_input.cpp)
 add_tribo_test(test_second_law RANKS 1 2 SOURCES test_second_law.cpp)
 add_tribo_test(test_pair_tribo_contact RANKS 1 2 SOURCES test_pair_tribo_contact.cpp)
 add_tribo_test(test_fix_tribo_source RANKS 1 2 SOURCES test_fix_tribo_source.cpp)
+add_tribo_test(test_defects RANKS 1 2 SOURCES test_defects.cpp
+               ${CMAKE_SOURCE_DIR}/src/TRIBO-SPH/tribo_thermal_table.cpp
+               ${CMAKE_SOURCE_DIR}/src/TRIBO-SPH/tribo_table_reader.cpp)
 add_tribo_test(test_plasticity RANKS 1 2 SOURCES test_plasticity.cpp
                ${CMAKE_SOURCE_DIR}/src/TRIBO-SPH/tribo_elastic_table.cpp
                ${CMAKE_SOURCE_DIR}/src/TRIBO-SPH/tribo_thermal_table.cpp

@@ -41,6 +41,7 @@ class FixTriboHeat : public Fix, public TriboSPH::HubClient, public TriboSPH::He
   void fill_conductivity(double *kappa) const override;
   void deposit(int i, double q) override;
   void release_hub() override { fix_sph = nullptr; }
+  const char *client_name() const override { return "Fix tribo/heat"; }
   // explicit conduction limit courant * h^2 rho C_p / kappa (min over the group; 1e300 when
   // conduction is off), part of fix tribo/sph's CFL estimate
   double dt_estimate_local() const override;

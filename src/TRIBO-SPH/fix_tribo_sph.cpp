@@ -44,6 +44,8 @@ enum { COMM_STRESS = 1, COMM_HEAT = 2, COMM_TEMP = 4, COMM_PLASTIC = 8 };
 static constexpr double RESTART_PLASTIC = 10.0;
 // files from here on hold the dissipated heat's running total too
 static constexpr double RESTART_DISSIPATED = 20.0;
+// and from here on the energy that reached atoms outside the group and the thermoelastic heat
+static constexpr double RESTART_OUTSIDE = 30.0;
 
 /* ---------------------------------------------------------------------- */
 
@@ -85,10 +87,10 @@ FixTriboSPH::FixTriboSPH(LAMMPS *lmp, int narg, char **arg) :
   time_integrate = move;
   restart_global = 1;
   vector_flag = 1;
-  size_vector = 5;
+  size_vector = 7;
   global_freq = 1;
   extvector = -1;    // energies extensive, CFL time step intensive
-  extlist = new int[5]{1, 0, 1, 1, 1};
+  extlist = new int[7]{1, 0, 1, 1, 1, 1, 1};
   comm_forward = 11;    // rho, S (6), T, kappa, eps_p and its rate
   propid = std::string(id) + "_STATE";
   rateid = std::string(id) + "_RATES";
@@ -228,6 +230,15 @@ double FixTriboSPH::sound_speed_of(int type, double rho) const
   return TriboSPH::sound_speed(rho, mat.bulk[type], mat.stress ? mat.shear[type] : 0.0);
 }
 
+// the thermoelastic heating of local atom i, where this fix integrates its density
+double FixTriboSPH::thermoelastic_heating(int i) const
+{
+  const int itype = atom->type[i];
+  if (!evolve || !(atom->mask[i] & groupbit) || !has_material(itype) || !atom->temperature)
+    return 0.0;
+  return mat.model[itype].thermoelastic_heating(atom->temperature[i], density()[i], drho[i]);
+}
+
 double FixTriboSPH::smoothing_length_of(int i) const
 {
   const int itype = atom->type[i];
@@ -342,8 +353,10 @@ void FixTriboSPH::check_partners()
                       "tribo/heat (the temperatures and the conductivity); define fix tribo/heat, "
                       "or leave the style out");
   if (!contact_conduction.empty() && (!has_materials() || !heat))
-    error->all(FLERR, "Pair style tribo/interface conduction yes needs pair style tribo/sph, "
-                      "fix tribo/sph and fix tribo/heat");
+    error->all(FLERR, "{} conduction yes needs pair style tribo/sph, fix tribo/sph and fix "
+                      "tribo/heat (missing: {})",
+               contact_conduction.front()->client_name(),
+               !has_materials() ? "pair style tribo/sph" : "fix tribo/heat");
   if (!temperature_readers.empty() && !heat)
     error->all(FLERR, "Pair style tribo/interface noise draws its random force at the atoms' "
                       "temperatures, which need fix tribo/heat");
@@ -358,7 +371,8 @@ void FixTriboSPH::check_partners()
 }
 
 /* ----------------------------------------------------------------------
-   every atom of a type whose mechanics read the temperature is inside its elastic tables
+   every atom of a type whose mechanics read the temperature is inside its elastic tables,
+   and where the type expands, at a temperature where its reference density is positive
 ------------------------------------------------------------------------- */
 
 void FixTriboSPH::check_tables()
@@ -379,6 +393,18 @@ void FixTriboSPH::check_tables()
                          temp[i], bad, type[i], update->ntimestep, tab->file(), tab->tmin(),
                          tab->tmax());
       break;
+    }
+    const double stretch = tm.thermal_stretch(temp[i]);
+    if (!bad && !(stretch > 0.0)) {
+      bad = atom->tag[i];
+      what = fmt::format("Pair style tribo/sph: at temperature {} of atom {} (type {}) at step {} "
+                         "the thermal expansion from tref {} gives 1 + eps_th = {:.6g} <= 0, so no "
+                         "positive reference density; {}", temp[i], bad, type[i],
+                         update->ntimestep, tm.tref, stretch,
+                         tm.expansion ? "check the expansion table and tref"
+                                      : fmt::format("a constant alpha {} needs temperatures above "
+                                                    "tref - 1/alpha = {:.6g}", tm.alpha,
+                                                    tm.tref - 1.0 / tm.alpha));
     }
   }
   TriboSPH::check_atoms(lmp, FLERR, bad != 0, bad, what);
@@ -473,23 +499,47 @@ void FixTriboSPH::setup(int /*vflag*/)
   // (the state was checked in setup_pre_force, for every atom the pairs read)
   rates.setup([this] { store_rates(); });
   count_dissipated(true);
+  count_outside(true);
 }
 
 /* ----------------------------------------------------------------------
    the running total of the heat the solid dissipates (artificial viscosity: with heat
    dissipated, what dqdt holds; its conduction part cancels pair by pair), by the rule the
-   temperature is integrated with
+   temperature is integrated with; and of the reversible thermoelastic heat where a type
+   expands (not dissipated: it changes sign with the density rate)
 ------------------------------------------------------------------------- */
 
 void FixTriboSPH::count_dissipated(bool setup)
 {
   if (!has_materials() || !mat.dissipated) return;
   const int *mask = atom->mask;
+  double mine[2] = {0.0, 0.0}, all[2];
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    mine[0] += atom_mass(atom, i) * dqdt[i];
+    if (mat.expands) mine[1] += atom_mass(atom, i) * thermoelastic_heating(i);
+  }
+  MPI_Allreduce(mine, all, 2, MPI_DOUBLE, MPI_SUM, world);
+  dissipated.add(all[0], dtv, setup);
+  thermoelastic.add(all[1], dtv, setup);
+}
+
+/* ----------------------------------------------------------------------
+   the running total of the energy that the pairs deliver to atoms outside the group (heat
+   of a contact or an interface, conduction, the work of the solid's stress): this fix
+   integrates no u for them, so without the total the budget of a scene whose held body is
+   outside the group would lose it.  Trapezoidal, as u is integrated inside the group
+------------------------------------------------------------------------- */
+
+void FixTriboSPH::count_outside(bool setup)
+{
+  if (igroup == 0) return;    // group all: nothing is outside
+  const int *mask = atom->mask;
   double mine = 0.0, all;
   for (int i = 0; i < atom->nlocal; i++)
-    if (mask[i] & groupbit) mine += atom_mass(atom, i) * dqdt[i];
+    if (!(mask[i] & groupbit)) mine += atom_mass(atom, i) * heating(i);
   MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_SUM, world);
-  dissipated.add(all, dtv, setup);
+  outside.add(all, dtv, setup);
 }
 
 /* ----------------------------------------------------------------------
@@ -562,6 +612,7 @@ void FixTriboSPH::final_integrate()
   if (stress && plastic_on()) plastic_return();
   store_rates();
   count_dissipated(false);
+  count_outside(false);
   check_state(false);
   if (has_materials() && mat.thermal) check_tables();
 }
@@ -640,6 +691,8 @@ void FixTriboSPH::check_state(bool all_read)
   double **s = deviatoric_stress();
   const double *temp = atom->temperature;
   const bool heat_read = all_read && conduction_on();
+  const double *epsp = (iep >= 0) ? plastic_strain() : nullptr;
+  const double *epsr = (iepr >= 0) ? plastic_strain_rate() : nullptr;
 
   std::string what;
   tagint bad = 0;
@@ -658,11 +711,19 @@ void FixTriboSPH::check_state(bool all_read)
     if (!name && has_material(type[i]) && !(rho[i] > 0.0 && std::isfinite(rho[i])))
       name = "density", value = rho[i];
     if (!name && heat_read && !std::isfinite(temp[i])) name = "temperature", value = temp[i];
+    // the plastic state: a NaN or a negative strain would silently stop the yielding
+    bool plastic_state = false;
+    if (!name && epsp && !(epsp[i] >= 0.0 && std::isfinite(epsp[i])))
+      name = "plastic strain d_tribo_epsp", value = epsp[i], plastic_state = true;
+    if (!name && epsp && !(epsr[i] >= 0.0 && std::isfinite(epsr[i])))
+      name = "plastic strain rate d_tribo_epsp_rate", value = epsr[i], plastic_state = true;
     if (name) {
       bad = atom->tag[i];
       what = fmt::format("Fix tribo/sph: {} of atom {} is {} at step {}{}", name, bad, value,
                          update->ntimestep,
-                         all_read ? "; set a finite value (and a density > 0) before the run"
+                         all_read ? (plastic_state ? "; set a finite value >= 0 before the run"
+                                                   : "; set a finite value (and a density > 0) "
+                                                     "before the run")
                                   : fmt::format("; the CFL estimate of the stable time step is "
                                                 "{:.6g} (time step {:.6g})",
                                                 cfl_estimate_local(), update->dt));
@@ -746,7 +807,9 @@ void FixTriboSPH::reset_dt()
 
 /* ----------------------------------------------------------------------
    0: internal energy sum m u (extensive), 1: CFL estimate of the stable time step,
-   2: plastic work so far, 3: the part of it stored as cold work (1 - beta)
+   2: plastic work so far, 3: the part of it stored as cold work (1 - beta), 4: heat
+   dissipated so far (heat dissipated), 5: energy delivered to atoms outside the group so far,
+   6: thermoelastic heat so far (heat dissipated with thermal expansion)
 ------------------------------------------------------------------------- */
 
 double FixTriboSPH::compute_vector(int n)
@@ -755,6 +818,8 @@ double FixTriboSPH::compute_vector(int n)
   if (n == 2) return plastic_work;
   if (n == 3) return cold_work;
   if (n == 4) return dissipated.total;
+  if (n == 5) return outside.total;
+  if (n == 6) return thermoelastic.total;
   const double *e = internal_energy();
   const int *mask = atom->mask;
   double mine = 0.0, all;
@@ -769,24 +834,33 @@ double FixTriboSPH::compute_vector(int n)
 void FixTriboSPH::write_restart(FILE *fp)
 {
   if (comm->me == 0) {
-    double list[6] = {rates.flag() + RESTART_DISSIPATED, plastic_work, cold_work};
+    double list[12] = {rates.flag() + RESTART_OUTSIDE, plastic_work, cold_work};
     dissipated.pack(list + 3);
+    outside.pack(list + 6);
+    thermoelastic.pack(list + 9);
     const int size = sizeof(list);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 6, fp);
+    fwrite(list, sizeof(double), 12, fp);
   }
 }
 
 void FixTriboSPH::restart(char *buf)
 {
   const auto *list = (double *) buf;
+  const bool outside_total = list[0] >= RESTART_OUTSIDE;
   const bool heat_total = list[0] >= RESTART_DISSIPATED;
   const bool totals = list[0] >= RESTART_PLASTIC;
-  const double marker = heat_total ? RESTART_DISSIPATED : (totals ? RESTART_PLASTIC : 0.0);
+  const double marker = outside_total
+      ? RESTART_OUTSIDE
+      : (heat_total ? RESTART_DISSIPATED : (totals ? RESTART_PLASTIC : 0.0));
   rates.restore(list[0] - marker);
   plastic_work = totals ? list[1] : 0.0;
   cold_work = totals ? list[2] : 0.0;
   if (heat_total) dissipated.unpack(list + 3);
+  if (outside_total) {
+    outside.unpack(list + 6);
+    thermoelastic.unpack(list + 9);
+  }
 }
 
 /* ---------------------------------------------------------------------- */

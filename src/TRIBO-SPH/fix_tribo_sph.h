@@ -27,6 +27,8 @@ namespace TriboSPH {
   class HubClient {
    public:
     virtual void release_hub() = 0;
+    // the style's name, for the hub's messages ("Pair style tribo/contact")
+    virtual const char *client_name() const = 0;
 
    protected:
     ~HubClient() = default;    // not deleted through this interface
@@ -52,6 +54,7 @@ namespace TriboSPH {
     bool thermal = false;       // some type's mechanics read the temperature
     bool plastic = false;       // some type is plastic
     bool dissipated = false;    // T rises with the dissipated work only (heat dissipated)
+    bool expands = false;       // some type has a thermal expansion
   };
 
   // What the hub asks of fix tribo/heat at each step, known by this interface only.
@@ -151,11 +154,15 @@ class FixTriboSPH : public Fix {
   double heating(int i) const { return dedt[i] + qext[i] / TriboSPH::atom_mass(atom, i); }
   // what the temperature of local atom i rises with: the heating above (the paper's rule),
   // or with heat dissipated only the dissipated part of it (viscosity, conduction and the
-  // interface's heat); the plastic heat comes on top, through HeatModel::deposit
+  // interface's heat) and, where a type expands, the reversible thermoelastic heating of
+  // its density change; the plastic heat comes on top, through HeatModel::deposit
   double heating_temperature(int i) const
   {
-    return mat.dissipated ? dqdt[i] + qext[i] / TriboSPH::atom_mass(atom, i) : heating(i);
+    if (!mat.dissipated) return heating(i);
+    const double q = dqdt[i] + qext[i] / TriboSPH::atom_mass(atom, i);
+    return mat.expands ? q + thermoelastic_heating(i) : q;
   }
+  double thermoelastic_heating(int i) const;
   double *dissipation_rate() const { return dqdt; }
   const TriboSPH::Materials &materials() const { return mat; }
 
@@ -178,6 +185,8 @@ class FixTriboSPH : public Fix {
   std::string propid, rateid, plasticid;
   double plastic_work, cold_work;    // running totals over the group
   TriboSPH::RunningTotal dissipated;  // the heat the solid dissipated so far (heat dissipated)
+  TriboSPH::RunningTotal outside;     // the energy delivered to atoms outside the group so far
+  TriboSPH::RunningTotal thermoelastic;    // the thermoelastic heat so far (heat dissipated)
   TriboSPH::PropertyFixes props;
   TriboSPH::RateMemory rates;
 
@@ -205,6 +214,7 @@ class FixTriboSPH : public Fix {
   void check_state(bool all_read);
   void set_timestep(double);
   void count_dissipated(bool setup);
+  void count_outside(bool setup);
 };
 
 }    // namespace LAMMPS_NS

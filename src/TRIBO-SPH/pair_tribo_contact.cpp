@@ -64,11 +64,7 @@ PairTriboContact::PairTriboContact(LAMMPS *lmp) :
   // the touching pairs of each atom (forward and reverse), then the heat power (reverse)
   comm_forward = 1;
   comm_reverse = 1;
-  // compute pair tribo/contact: [1] slip heat power, [2] slip heat so far, [3] touching
-  // pairs, [4] pairs at the junction strength
-  nextra = 4;
-  pvector = new double[nextra];
-  single_extra = 0;
+  // (refused before anything is allocated: a constructor that throws runs no destructor)
   if (modify->get_fix_by_id(HISTORY_ID) || modify->get_fix_by_id(dummy_id()))
     error->all(FLERR, "Pair style tribo/contact may be defined once per simulation (its history "
                       "fix has the fixed ID {})", HISTORY_ID);
@@ -76,6 +72,11 @@ PairTriboContact::PairTriboContact(LAMMPS *lmp) :
   modify->add_fix(dummy_id() + " all DUMMY");
   props.ensure(lmp, "Pair style tribo/contact", ATOM_ID, {ATOM_PROPS});
   find_atom_props();
+  // compute pair tribo/contact: [1] slip heat power, [2] slip heat so far, [3] touching
+  // pairs, [4] pairs at the junction strength
+  nextra = 4;
+  pvector = new double[nextra];
+  single_extra = 0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -307,14 +308,14 @@ double PairTriboContact::init_one(int i, int j)
                         "tribo/sph ... plastic); give 'tau TAU' (pressure)", i, j);
   }
   // two images of one partner touching one atom would share its history; an image is told
-  // from the partner by a jump of dx longer than the skin (see eval)
-  const double shortest = MAX(2.0 * dist[i][j], neighbor->skin);
+  // from the partner by a jump of dx of half a box length or more (see eval)
+  const double shortest = 2.0 * dist[i][j];
   for (int dim = 0; dim < 3; dim++)
     if (domain->periodicity[dim] && domain->prd[dim] <= shortest)
       error->all(FLERR, "Pair style tribo/contact types {} {}: the periodic box length {} "
-                        "along {} must exceed 2 d and the neighbor skin ({}), or two images of "
-                        "a particle could share one contact history; make the box longer", i, j,
-                 domain->prd[dim], "xyz"[dim], shortest);
+                        "along {} must exceed 2 d ({}), or two images of a particle could "
+                        "touch one atom and share one contact history; make the box longer",
+                 i, j, domain->prd[dim], "xyz"[dim], shortest);
   cut[i][j] = dist[i][j];
   if (cond_on && fix_sph->has_materials()) {
     const double hmax = MAX(fix_sph->hlimit(i), fix_sph->hlimit(j));
@@ -395,8 +396,6 @@ void PairTriboContact::eval(double *sums)
   // the stick displacements grow only in a time step (not at a setup or in a minimization)
   const bool update_xi = !update->setupflag && update->whichflag == 1;
   const double inv_dt = 1.0 / update->dt;
-  // no pair moves by more than the skin in one step (else the list would be stale)
-  const double skinsq = neighbor->skin * neighbor->skin;
   const double inv_sqrt3 = 1.0 / std::sqrt(3.0);
   // the shear yield stress of atom i, or 1e300 for a type that does not yield
   auto shear_yield = [&](int i) {
@@ -427,12 +426,13 @@ void PairTriboContact::eval(double *sums)
 
       // du: the change of dx since the last step, 0 for a contact that starts in this step
       // (it starts unstrained).  The history is that of this pair: a partner's other
-      // periodic image (fix neigh/history matches partners by ID) was not at dx_last
+      // periodic image (fix neigh/history matches partners by ID) was a box vector away
+      // from dx_last, which no pair moves in one step, whatever the neighbour skin
       double *dxlast = xi + 3;
       double du[3] = {0.0, 0.0, 0.0};
       if (touch[jj]) {
         for (int a = 0; a < 3; a++) du[a] = dx[a] - dxlast[a];
-        if (du[0] * du[0] + du[1] * du[1] + du[2] * du[2] > skinsq) {
+        if (TriboSPH::image_shift(domain, du)) {
           touch[jj] = 0;
           for (int a = 0; a < NHISTORY; a++) xi[a] = 0.0;
           du[0] = du[1] = du[2] = 0.0;

@@ -48,6 +48,7 @@ class PairTriboContact : public Pair, public TriboSPH::HubClient {
   double memory_usage() override;
 
   void release_hub() override { fix_sph = nullptr; }
+  const char *client_name() const override { return "Pair style tribo/contact"; }
 
   // the fixed IDs of the fixes this style makes (one tribo/contact per LAMMPS instance)
   static constexpr const char *HISTORY_ID = "TRIBO_CONTACT_HISTORY";

@@ -43,6 +43,7 @@ class PairTriboInterface : public Pair, public TriboSPH::HubClient {
   double memory_usage() override;
 
   void release_hub() override { fix_sph = nullptr; }
+  const char *client_name() const override { return "Pair style tribo/interface"; }
 
   // the per-atom sums of one pass, declared once (reverse communication follows the list):
   // the interface force, the heat power, the number of spring contacts

@@ -419,8 +419,10 @@ void PairTriboSPH::finish_model(int t)
                t, tm.yield.tmelt, tm.tref);
 }
 
+// (before the first pair_coeff nothing is allocated: no type has a model yet)
 bool PairTriboSPH::thermal_on() const
 {
+  if (!allocated) return false;
   for (int t = 1; t <= atom->ntypes; t++)
     if (matflag[t] && model[t].thermal()) return true;
   return false;
@@ -428,6 +430,7 @@ bool PairTriboSPH::thermal_on() const
 
 bool PairTriboSPH::plastic_on() const
 {
+  if (!allocated) return false;
   for (int t = 1; t <= atom->ntypes; t++)
     if (matflag[t] && model[t].plastic()) return true;
   return false;
@@ -549,6 +552,8 @@ void PairTriboSPH::hand_materials()
   m.thermal = thermal_on();
   m.plastic = plastic_on();
   m.dissipated = heat_rule == HEAT_DISSIPATED;
+  for (int t = 1; t < np1; t++)
+    if (matflag[t] && model[t].expands) m.expands = true;
   m.hlimit.assign(hcut, hcut + np1);
   m.eta = eta;
   m.kcut = kcut;

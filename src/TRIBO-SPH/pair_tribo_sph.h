@@ -44,6 +44,7 @@ class PairTriboSPH : public Pair, public TriboSPH::HubClient {
   double memory_usage() override;
 
   void release_hub() override { fix_sph = nullptr; }
+  const char *client_name() const override { return "Pair style tribo/sph"; }
 
   // The per-atom sums of one pass, declared once: each is reverse-communicated (newton on)
   // and, in the OPENMP variant, summed over the threads, by loops over this list.  A term

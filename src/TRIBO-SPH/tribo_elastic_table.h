@@ -27,6 +27,8 @@ class TriboElasticTable {
 
   double bulk(double temp) const { return lookup(k, temp); }
   double shear(double temp) const { return lookup(g, temp); }
+  // the linear expansion coefficient alpha at temp (constant outside the table)
+  double alpha(double temp) const { return lookup(a, temp); }
   // thermal strain: the integral of alpha from tfrom to tto
   double strain(double tfrom, double tto) const { return integral(tto) - integral(tfrom); }
   // the largest bulk and shear modulus of the table (the stiffest state, for the CFL limit)

@@ -137,13 +137,35 @@ namespace TriboSPH {
     }
     double bulk(double temp) const { return moduli ? kscale * moduli->bulk(temp) : bulk0; }
     double shear(double temp) const { return moduli ? gscale * moduli->shear(temp) : shear0; }
-    // rho0(T) = rho0(tref) / (1 + eps_th)^3, eps_th the linear thermal strain from tref
+    // 1 + eps_th, the length at temp of a unit length at tref (eps_th the linear thermal
+    // strain from tref); rho0(T) = rho0(tref) / (1 + eps_th)^3 is a density only where it is > 0
+    double thermal_stretch(double temp) const
+    {
+      if (!expands) return 1.0;
+      return 1.0 + (expansion ? expansion->strain(tref, temp) : alpha * (temp - tref));
+    }
     double reference_density(double temp) const
     {
       if (!expands) return rho0;
-      const double e = expansion ? expansion->strain(tref, temp) : alpha * (temp - tref);
-      const double l = 1.0 + e;
+      const double l = thermal_stretch(temp);
       return rho0 / (l * l * l);
+    }
+    // d(1 + eps_th)/dT
+    double expansion_coefficient(double temp) const
+    {
+      return expansion ? expansion->alpha(temp) : alpha;
+    }
+    // The thermoelastic (Kelvin) heating per unit mass, T (dp/dT)_rho (drho/dt) / rho^2, of
+    // the equation of state p = K (rho/rho0(T) - 1): with d ln rho0/dT = -3 alpha/(1 + eps_th)
+    // it is 3 alpha K T (drho/dt) / ((1 + eps_th) rho0(T) rho), near tref -3 alpha K T tr(D) /
+    // rho.  A compression heats, an expansion cools.  The moduli's own change with T (dK/dT,
+    // dG/dT of a moduli table) is left out: its term is the strain times dK/dT instead of
+    // 3 alpha K, a few 1e-3 of it at the strains of an elastic solid.
+    double thermoelastic_heating(double temp, double rho, double drho_dt) const
+    {
+      if (!expands) return 0.0;
+      return 3.0 * expansion_coefficient(temp) * bulk(temp) * temp * drho_dt /
+          (thermal_stretch(temp) * reference_density(temp) * rho);
     }
   };
 
