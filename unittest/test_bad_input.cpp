@@ -53,6 +53,9 @@ TEST_F(BadInput, PairStyleKeywords)
   EXPECT_LMP_ERROR(cmd("pair_style tribo/sph precision single"),
                    "precision must be 'double' or 'mixed', got 'single'");
   EXPECT_LMP_ERROR(cmd("pair_style tribo/sph precision"), "pair_style tribo/sph precision");
+  EXPECT_LMP_ERROR(cmd("pair_style tribo/sph truncation smooth"),
+                   "truncation must be 'cut' or 'shifted', got 'smooth'");
+  EXPECT_LMP_ERROR(cmd("pair_style tribo/sph truncation"), "pair_style tribo/sph truncation");
 }
 
 // precision mixed refuses units in which the pair terms leave single precision's safe range:

@@ -403,6 +403,39 @@ TEST_F(PairPrecision, MixedSurvivesARestart)
   EXPECT_LT(differs, 1e-6 * scale);
 }
 
+// truncation shifted: the forces differ from the cut kernel's by the shift (small: the
+// gradient at 3h is 1.6e-3 of its largest), and a restart keeps the choice, also together
+// with precision mixed (both ride in one word of the restart settings)
+TEST_F(PairPrecision, ShiftedTruncationSurvivesARestart)
+{
+  block("tribo/sph");
+  state();
+  const auto fcut = forces();
+  close();
+  for (const char *precision : {"double", "mixed"}) {
+    open();
+    block(fmt::format("tribo/sph truncation shifted precision {}", precision));
+    state();
+    const auto fshift = forces();
+    cmd("write_restart tribotest_truncation.restart");
+    close();
+    open();
+    cmd("read_restart tribotest_truncation.restart");
+    state();
+    const auto frestart = forces();
+    double scale = 0.0, differs = 0.0;
+    for (size_t k = 0; k < fshift.size(); k++) {
+      scale = std::max(scale, std::fabs(fcut[k]));
+      differs = std::max(differs, std::fabs(fshift[k] - fcut[k]));
+      EXPECT_EQ(frestart[k], fshift[k]) << precision << " " << k;
+    }
+    EXPECT_GT(differs, 1e-5 * scale) << precision;
+    EXPECT_LT(differs, 1e-1 * scale) << precision;
+    close();
+  }
+  open();
+}
+
 // The tensile instability and its remedy: an iron block stretched along x at a constant rate
 // (fix deform with remap v, periodic) pairs up its lattice planes at about 1 % strain; with
 // Monaghan's artificial stress (astress 0.3) it stays uniform past that.  Measured: at step 500

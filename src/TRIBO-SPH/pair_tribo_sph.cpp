@@ -45,6 +45,8 @@ static_assert(NPREPF == 16, "the mixed pass's record is one 64-byte cache line")
 static constexpr double RESTART_MODELS = 1000.0;
 // the precision times this plus the heat rule: one word of the restart settings
 static constexpr int RESTART_PRECISION = 16;
+// and the truncation of the kernel (older files: 0, cut)
+static constexpr int RESTART_TRUNCATION = 64;
 
 /* ---------------------------------------------------------------------- */
 
@@ -88,6 +90,7 @@ void PairTriboSPH::set_defaults()
   mech_flag = 1;
   heat_rule = HEAT_TOTAL;
   precision = PRECISION_DOUBLE;
+  truncation = TRUNCATION_CUT;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -214,6 +217,16 @@ void PairTriboSPH::settings(int narg, char **arg)
         heat_rule = HEAT_DISSIPATED;
       else
         error->all(FLERR, "Pair style tribo/sph heat must be 'total' or 'dissipated', got '{}'",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "truncation") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style tribo/sph truncation", error);
+      if (strcmp(arg[iarg + 1], "cut") == 0)
+        truncation = TRUNCATION_CUT;
+      else if (strcmp(arg[iarg + 1], "shifted") == 0)
+        truncation = TRUNCATION_SHIFTED;
+      else
+        error->all(FLERR, "Pair style tribo/sph truncation must be 'cut' or 'shifted', got '{}'",
                    arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(arg[iarg], "precision") == 0) {
@@ -907,7 +920,7 @@ struct SumsI {
 
 // the settings sweep 2 reads
 template <class R> struct Settings {
-  R va, vb, eps;
+  R va, vb, eps, kshift;
 };
 
 // sweep 2: the pair terms of atom i with its n compacted neighbours, in the real type R
@@ -935,7 +948,7 @@ inline void pair_terms(const AtomData<R> &data, const Settings<R> &set, const At
           a5i = ai.a[5];
   const R r0i = ai.r[0], r1i = ai.r[1], r2i = ai.r[2], r3i = ai.r[3], r4i = ai.r[4],
           r5i = ai.r[5], dpi = ai.dp;
-  const R va = set.va, vb = set.vb, ve = set.eps;
+  const R va = set.va, vb = set.vb, ve = set.eps, kshift = set.kshift;
   constexpr R HALF = R(0.5);
 
   double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, dei = 0.0, dqi = 0.0;
@@ -949,7 +962,7 @@ inline void pair_terms(const AtomData<R> &data, const Settings<R> &set, const At
     // int offsets, which gathers take (they overflow only past 1.3e8 atoms per rank)
     const int j = js[k];
     const R dx = cdx[k], dy = cdy[k], dz = cdz[k], rsq = crsq[k], hij = ch[k];
-    const R fk = kernel_f_inv(rsq, R(1) / hij);    // grad_i W_ij = fk * dx
+    const R fk = kernel_f_inv(rsq, R(1) / hij, kshift);    // grad_i W_ij = fk * dx
     const R mj = d.m(j), rhoj = d.rho(j);
     R dej = R(0), dqj = R(0);
     if (MECH) {
@@ -1114,7 +1127,8 @@ void PairTriboSPH::eval(int ifrom, int ito, const Accum &acc)
     hh = rows(prep) + PH;
     hstride = NPREP;
   }
-  const Settings<R> set = {R(visc_a), R(visc_b), R(eps)};
+  const Settings<R> set = {R(visc_a), R(visc_b), R(eps),
+                           R(truncation == TRUNCATION_SHIFTED ? kernel_shift(kcut) : 0.0)};
   const double *const x = rows(atom->x);
   double *const f = rows(acc.f);
   const int nlocal = atom->nlocal;
@@ -1267,7 +1281,8 @@ void PairTriboSPH::write_restart_settings(FILE *fp)
   fwrite(&mech_flag, sizeof(int), 1, fp);
   fwrite(&boxmax_seen, sizeof(double), 1, fp);
   // the precision rides in the heat rule's word (older files: 0, double)
-  const int rule_word = heat_rule + RESTART_PRECISION * precision;
+  const int rule_word =
+      heat_rule + RESTART_PRECISION * precision + RESTART_TRUNCATION * truncation;
   fwrite(&rule_word, sizeof(int), 1, fp);
 }
 
@@ -1295,10 +1310,12 @@ void PairTriboSPH::read_restart_settings(FILE *fp)
       int rule_word = 0;
       utils::sfread(FLERR, &rule_word, sizeof(int), 1, fp, nullptr, error);
       heat_rule = rule_word % RESTART_PRECISION;
-      precision = rule_word / RESTART_PRECISION;
+      precision = (rule_word % RESTART_TRUNCATION) / RESTART_PRECISION;
+      truncation = rule_word / RESTART_TRUNCATION;
     }
   }
   MPI_Bcast(&precision, 1, MPI_INT, 0, world);
+  MPI_Bcast(&truncation, 1, MPI_INT, 0, world);
   MPI_Bcast(&restart_models, 1, MPI_INT, 0, world);
   MPI_Bcast(&heat_rule, 1, MPI_INT, 0, world);
   MPI_Bcast(&boxmax_seen, 1, MPI_DOUBLE, 0, world);

@@ -62,6 +62,7 @@ class PairTriboSPH : public Pair, public TriboSPH::HubClient {
   enum { HFIXED, HADAPTIVE };
   enum { HEAT_TOTAL, HEAT_DISSIPATED };
   enum { PRECISION_DOUBLE, PRECISION_MIXED };
+  enum { TRUNCATION_CUT, TRUNCATION_SHIFTED };
 
  protected:
   // pair-style settings
@@ -79,6 +80,7 @@ class PairTriboSPH : public Pair, public TriboSPH::HubClient {
   int mech_flag;                // forces, density and energy rates (off: conduction alone)
   int heat_rule;                // what T rises with: all of du/dt, or its dissipated part
   int precision;                // the pair terms in double, or in single (mixed)
+  int truncation;               // the kernel gradient cut at the cutoff, or shifted to 0 there
 
   // per-type material: reference density, bulk and shear modulus
   double *rho0, *bulk, *shear;

@@ -163,12 +163,22 @@ inline double kernel_dwdr(double r, double h)
 }
 
 // (1/r) dW/dr from r^2 and 1/h, so that grad_i W_ij = kernel_f_inv(r_ij^2, 1/h) (x_i - x_j)
-// needs neither a sqrt nor a division
-template <class R> inline R kernel_f_inv(R rsq, R hinv)
+// needs neither a sqrt nor a division.  shift: 0 for the paper's kernel, cut with a jump of
+// its gradient at the cutoff; kernel_shift(qc) for the shifted gradient, (1/r) dW/dr minus
+// its value at q = qc, which goes to 0 continuously there (x - 0 is x exactly, so the cut
+// kernel is unchanged by the term)
+template <class R> inline R kernel_f_inv(R rsq, R hinv, R shift = R(0))
 {
   const R hinv2 = hinv * hinv;
   const R q2 = rsq * hinv2;
-  return R(-2.0) * (R(3.5) - q2) * kernel_exp(-q2) * R(INV_PI32) * hinv2 * hinv2 * hinv;
+  return R(-2.0) * ((R(3.5) - q2) * kernel_exp(-q2) - shift) * R(INV_PI32) * hinv2 * hinv2 *
+      hinv;
+}
+
+// the shift that makes (1/r) dW/dr vanish at q = qc: (7/2 - qc^2) exp(-qc^2)
+inline double kernel_shift(double qc)
+{
+  return (3.5 - qc * qc) * std::exp(-qc * qc);
 }
 
 // the same from h
