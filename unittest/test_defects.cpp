@@ -287,6 +287,28 @@ TEST_P(OutsideHeat, TheHeldBodyReceivesItsShare)
 
 INSTANTIATE_TEST_SUITE_P(Partition, OutsideHeat, ::testing::Values(0.5, 0.3));
 
+TEST_F(Defects, InterfaceHeatOfAHeldBodyIsBooked)
+{
+  // the interface springs' friction heat (heat dissipation: the dashpot's, >= 0) goes half to
+  // each atom of a pair; the substrate is outside the hub's group
+  cmds({"units micro", "atom_style atomic", "atom_modify map array", "boundary p p s",
+        "comm_modify vel yes", "lattice sc 0.855", "region box block 0 4 0 4 -0.5 4.5",
+        "create_box 2 box", "region low block INF INF INF INF -0.1 1.1",
+        "region up block INF INF INF INF 1.9 3.1", "create_atoms 1 region low",
+        "create_atoms 2 region up", "mass * 5.01", "group up region up",
+        "pair_style tribo/interface heat dissipation dashpot 0.5 0.5",
+        // (like types: a range below the spacing, so that no dashpot acts inside a body)
+        "pair_coeff 1 2 10.2 1.02 1.02 1.026", "pair_coeff 1 1 0 0 0 0.1",
+        "pair_coeff 2 2 0 0 0 0.1", "fix sph up tribo/sph state no",
+        "velocity up set 50 0 0 units box", "variable mu atom mass*d_tribo_e",
+        "compute uup up reduce sum v_mu", "compute pi all pair tribo/interface",
+        "thermo_style custom step c_uup c_pi[2] f_sph[6]", "timestep 3e-5", "run 200 post no"});
+  const double q = equal("c_pi[2]");
+  ASSERT_GT(q, 0.0);
+  EXPECT_NEAR(equal("c_uup") + equal("f_sph[6]"), q, 1e-10 * q);
+  EXPECT_NEAR(equal("f_sph[6]"), 0.5 * q, 1e-10 * q);
+}
+
 TEST_F(Defects, OutsideTotalSurvivesARestart)
 {
   auto scene = [this] {
@@ -404,4 +426,49 @@ TEST_F(Defects, ContactConductionMessageNamesTheContact)
         "fix sph all tribo/sph", "timestep 3e-5"});
   EXPECT_LMP_ERROR(cmd("run 1 post no"),
                    "Pair style tribo/contact conduction yes needs .*missing: fix tribo/heat");
+}
+
+/* ----------------------------------------------------------------------
+   9. the kernel's cut at 3h with a jump: a homogeneous plastic flow (a periodic lattice in
+   uniaxial compression, every atom on the affine field) stays homogeneous only until a
+   lattice shell crosses the cut, which kicks the layers.  Measured (6^3 lattice, linear
+   hardening, -0.2/us): the stress spread passes 1e-2 of its mean at 5.96 % strain with the
+   cut, at 27.8 % with truncation shifted.  Here to 7 %
+------------------------------------------------------------------------- */
+
+class KernelTruncation : public Defects {
+ protected:
+  // the strain at which the spread (max - min) / |mean| of the per-atom s_zz - s_xx first
+  // exceeds 1e-2 (fix halt), or the whole 7 % if it never does
+  double strain_at_spread(const std::string &truncation)
+  {
+    cmds({"units micro", "atom_style atomic", "atom_modify map array", "boundary p p p",
+          "lattice sc 0.855", "region box prism 0 6 0 6 0 6 0 0 0", "create_box 1 box",
+          "create_atoms 1 box", "mass 1 4.9128", "comm_modify vel yes",
+          "pair_style tribo/sph viscosity 0 0 truncation " + truncation,
+          std::string(IRON) + " plastic linear 1.75e5 3.8e5", "fix sph all tribo/sph",
+          "fix temp all property/atom temperature ghost yes", "set group all temperature 300",
+          "variable zc equal 0.5*(zlo+zhi)", "variable vz atom -0.2*(z-v_zc)",
+          "velocity all set 0 0 v_vz", "fix def all deform 1 z vel $(-0.2*lz) remap v units box",
+          "compute s all property/atom d2_tribo_s[1] d2_tribo_s[3]",
+          "variable q atom c_s[2]-c_s[1]", "compute qmax all reduce max v_q",
+          "compute qmin all reduce min v_q", "compute qave all reduce ave v_q",
+          "variable spread equal (c_qmax-c_qmin)/abs(c_qave)",
+          "fix stop all halt 1 v_spread > 0.01 error continue", "thermo 0",
+          "timestep 3e-5", "run 11667 post no"});
+    const double strain = 0.2 * 3e-5 * lmp->update->ntimestep;
+    close();
+    open();
+    return strain;
+  }
+};
+
+TEST_F(KernelTruncation, ShiftedKeepsALargeStrainFlowHomogeneous)
+{
+  const double cut = strain_at_spread("cut");
+  const double shifted = strain_at_spread("shifted");
+  // (measured: the cut at 5.95 %, the (1,2,3) shell of the lattice at 3h)
+  EXPECT_LT(cut, 0.065);
+  EXPECT_GT(cut, 0.05);
+  EXPECT_DOUBLE_EQ(shifted, 0.2 * 3e-5 * 11667);    // never halted
 }
