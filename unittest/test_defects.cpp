@@ -344,7 +344,8 @@ TEST_F(Defects, OutsideTotalSurvivesARestart)
    Taylor test's elastic energy came out negative).  A periodic block stretched (or
    compressed) quickly and uniformly by fix deform, with no dissipation (viscosity and
    conduction off), must cool (heat) adiabatically:
-     C_p dT = 3 alpha K T drho / ((1 + eps_th) rho0(T) rho)
+     C_v dT = 3 alpha K T drho / ((1 + eps_th) rho0(T) rho),
+     C_v = C_p - 9 alpha^2 K T / ((1 + eps_th)^2 rho0(T))
    integrated here along each atom's own density path against the code's temperature
 ------------------------------------------------------------------------- */
 
@@ -382,10 +383,13 @@ TEST_P(Thermoelastic, UniformStrainChangesTheTemperatureAdiabatically)
   const auto *cp_table = (const LAMMPS_NS::TriboThermalTable *) fix("heat")->extract(
       "thermal_table", dim);
   ASSERT_NE(cp_table, nullptr);
+  // C_v = C_p - T (dp/dT)_v (dv/dT)_p: the table's C_p is isobaric
   auto dtdrho = [&](double temp, double dens) {
     const double stretch = 1.0 + alpha * (temp - tref);
     const double r0t = rho0 / (stretch * stretch * stretch);
-    return 3.0 * alpha * bulk * temp / (stretch * r0t * dens * cp_table->heat_capacity(temp));
+    const double cv = cp_table->heat_capacity(temp) -
+        9.0 * alpha * alpha * bulk * temp / (stretch * stretch * r0t);
+    return 3.0 * alpha * bulk * temp / (stretch * r0t * dens * cv);
   };
   for (int block = 0; block < 10; block++) {
     cmd("run 20 post no");

@@ -16,7 +16,8 @@ for nd in "${res[@]}"; do
   OMP_NUM_THREADS=1 mpirun --allow-run-as-root --oversubscribe -np 2 "$LMP" \
     -in "$here/../../examples/plasticity/in.taylor" -var nd "$nd" -var out "$out/taylor$nd" \
     -log "$out/log.taylor$nd" -screen none
-  read -r loop steps atoms < <(awk '/^Loop time of/{print $4, $9, $12}' "$out/log.taylor$nd" | tail -1)
+  # the impact run's loop (the input's last run is a run 0 that prints the final thermo row)
+  read -r loop steps atoms < <(awk '/^Loop time of/ && $9 > 0 {print $4, $9, $12}' "$out/log.taylor$nd" | tail -1)
   wall=$(awk '/^Total wall time/{split($4,t,":"); print t[1]*3600+t[2]*60+t[3]}' "$out/log.taylor$nd")
   awk -v nd="$nd" -v atoms="$atoms" -v steps="$steps" -v loop="$loop" -v wall="$wall" \
     '/^final:/{printf "%s %s %s %s %.1f %s %s %s %s\n", nd, atoms, steps, wall, atoms*steps/loop/1000, $8, $10, $13, $16}' \

@@ -40,6 +40,7 @@ class FixTriboHeat : public Fix, public TriboSPH::HubClient, public TriboSPH::He
 
   void fill_conductivity(double *kappa) const override;
   void deposit(int i, double q) override;
+  double heat_capacity(int i) const override { return table.heat_capacity(atom->temperature[i]); }
   void release_hub() override { fix_sph = nullptr; }
   const char *client_name() const override { return "Fix tribo/heat"; }
   // explicit conduction limit courant * h^2 rho C_p / kappa (min over the group; 1e300 when

@@ -54,7 +54,7 @@ FixTriboSPH::FixTriboSPH(LAMMPS *lmp, int narg, char **arg) :
     ie(-1), is(-1), idrho0(-1), ide0(-1), ids0(-1), if0(-1), iep(-1), iepr(-1), plastic_work(0.0),
     cold_work(0.0), mat_owner(nullptr), heat(nullptr), heat_owner(nullptr), nmax(0),
     drho(nullptr), dedt(nullptr), dsdt(nullptr), qext(nullptr), kappa(nullptr), hlen(nullptr),
-    dqdt(nullptr), comm_mode(0)
+    dqdt(nullptr), kelvin(nullptr), comm_mode(0)
 {
   if (const auto *other = find(lmp))
     error->all(FLERR, "Fix tribo/sph may be defined only once (fix {} exists); one fix "
@@ -112,6 +112,7 @@ FixTriboSPH::~FixTriboSPH()
   memory->destroy(kappa);
   memory->destroy(hlen);
   memory->destroy(dqdt);
+  memory->destroy(kelvin);
 }
 
 /* ----------------------------------------------------------------------
@@ -135,7 +136,7 @@ void FixTriboSPH::post_constructor()
 
 int FixTriboSPH::setmask()
 {
-  return INITIAL_INTEGRATE | PRE_FORCE | MIN_PRE_FORCE | FINAL_INTEGRATE |
+  return INITIAL_INTEGRATE | PRE_FORCE | POST_FORCE | MIN_PRE_FORCE | FINAL_INTEGRATE |
       (adapt ? END_OF_STEP : 0);
 }
 
@@ -230,13 +231,40 @@ double FixTriboSPH::sound_speed_of(int type, double rho) const
   return TriboSPH::sound_speed(rho, mat.bulk[type], mat.stress ? mat.shear[type] : 0.0);
 }
 
-// the thermoelastic heating of local atom i, where this fix integrates its density
-double FixTriboSPH::thermoelastic_heating(int i) const
+// the thermo-elastic coupling of local atom i, where this fix integrates its density
+double FixTriboSPH::isobaric_ratio(int i) const
 {
   const int itype = atom->type[i];
-  if (!evolve || !(atom->mask[i] & groupbit) || !has_material(itype) || !atom->temperature)
-    return 0.0;
-  return mat.model[itype].thermoelastic_heating(atom->temperature[i], density()[i], drho[i]);
+  if (!heat || !evolve || !(atom->mask[i] & groupbit) || !has_material(itype)) return 1.0;
+  const auto &tm = mat.model[itype];
+  if (!tm.expands) return 1.0;
+  const double cp = heat->heat_capacity(i);
+  return cp / (cp - tm.heat_capacity_difference(atom->temperature[i]));
+}
+
+double FixTriboSPH::thermoelastic_heating(int i, double q) const
+{
+  const double ratio = isobaric_ratio(i);
+  return (ratio == 1.0) ? 0.0 : ratio * (q + kelvin[i]) - q;
+}
+
+// the Kelvin heat rate of every local atom at the state of the force pass (the predictor
+// changes the density before fix tribo/heat stores the rates of a run's first step)
+void FixTriboSPH::fill_kelvin()
+{
+  if (!has_materials() || !mat.dissipated || !mat.expands) return;
+  const int *type = atom->type;
+  const double *rho = density();
+  const double *temp = atom->temperature;
+  for (int i = 0; i < atom->nlocal; i++)
+    kelvin[i] = has_material(type[i])
+        ? mat.model[type[i]].thermoelastic_heating(temp[i], rho[i], drho[i])
+        : 0.0;
+}
+
+void FixTriboSPH::post_force(int /*vflag*/)
+{
+  fill_kelvin();
 }
 
 double FixTriboSPH::smoothing_length_of(int i) const
@@ -307,6 +335,7 @@ void FixTriboSPH::grow_scratch()
   memory->grow(kappa, nmax, "tribo/sph:kappa");
   memory->grow(hlen, nmax, "tribo/sph:hlen");
   memory->grow(dqdt, nmax, "tribo/sph:dqdt");
+  memory->grow(kelvin, nmax, "tribo/sph:kelvin");
 }
 
 /* ----------------------------------------------------------------------
@@ -474,6 +503,7 @@ void FixTriboSPH::unpack_forward_comm(int n, int first, double *buf)
 
 void FixTriboSPH::setup(int /*vflag*/)
 {
+  fill_kelvin();
   double dtcfl = cfl_estimate();
   // with adapt yes the run starts at the CFL estimate, whatever timestep said
   if (adapt && dtcfl < 1.0e300) {
@@ -517,7 +547,10 @@ void FixTriboSPH::count_dissipated(bool setup)
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     mine[0] += atom_mass(atom, i) * dqdt[i];
-    if (mat.expands) mine[1] += atom_mass(atom, i) * thermoelastic_heating(i);
+    if (mat.expands) {
+      const double m = atom_mass(atom, i);
+      mine[1] += m * thermoelastic_heating(i, dqdt[i] + qext[i] / m);
+    }
   }
   MPI_Allreduce(mine, all, 2, MPI_DOUBLE, MPI_SUM, world);
   dissipated.add(all[0], dtv, setup);
@@ -631,7 +664,7 @@ void FixTriboSPH::plastic_return()
   double **s = deviatoric_stress();
   double *eps = plastic_strain();
   double *rate = plastic_strain_rate();
-  double work = 0.0, cold = 0.0;
+  double work = 0.0, cold = 0.0, thermo_extra = 0.0;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit) || !has_material(type[i])) continue;
     const auto &tm = mat.model[type[i]];
@@ -648,12 +681,21 @@ void FixTriboSPH::plastic_return()
     const double m = atom_mass(atom, i);
     work += m * w;
     cold += m * (1.0 - tm.beta) * w;
-    if (heat) heat->deposit(i, mat.dissipated ? tm.beta * w : -(1.0 - tm.beta) * w);
+    if (!heat) continue;
+    if (mat.dissipated) {
+      // with C_v where the type expands: the difference is thermoelastic heat
+      const double ratio = tm.expands ? isobaric_ratio(i) : 1.0;
+      heat->deposit(i, ratio * tm.beta * w);
+      thermo_extra += m * (ratio - 1.0) * tm.beta * w;
+    } else {
+      heat->deposit(i, -(1.0 - tm.beta) * w);
+    }
   }
-  double sums[2] = {work, cold}, all[2];
-  MPI_Allreduce(sums, all, 2, MPI_DOUBLE, MPI_SUM, world);
+  double sums[3] = {work, cold, thermo_extra}, all[3];
+  MPI_Allreduce(sums, all, 3, MPI_DOUBLE, MPI_SUM, world);
   plastic_work += all[0];
   cold_work += all[1];
+  thermoelastic.total += all[2];
 }
 
 /* ---------------------------------------------------------------------- */
@@ -867,5 +909,5 @@ void FixTriboSPH::restart(char *buf)
 
 double FixTriboSPH::memory_usage()
 {
-  return (double) nmax * 12 * sizeof(double);
+  return (double) nmax * 13 * sizeof(double);
 }

@@ -66,6 +66,8 @@ namespace TriboSPH {
     virtual double dt_estimate_local() const = 0;
     // heat q per unit mass put into local atom i at once (the plastic heat of a step)
     virtual void deposit(int i, double q) = 0;
+    // the (isobaric) heat capacity of local atom i at its temperature
+    virtual double heat_capacity(int i) const = 0;
 
    protected:
     ~HeatModel() = default;    // not deleted through this interface
@@ -89,6 +91,7 @@ class FixTriboSPH : public Fix {
   void setup(int) override;
   void initial_integrate(int) override;
   void pre_force(int) override;
+  void post_force(int) override;
   void min_pre_force(int) override;
   void final_integrate() override;
   void end_of_step() override;
@@ -154,15 +157,19 @@ class FixTriboSPH : public Fix {
   double heating(int i) const { return dedt[i] + qext[i] / TriboSPH::atom_mass(atom, i); }
   // what the temperature of local atom i rises with: the heating above (the paper's rule),
   // or with heat dissipated only the dissipated part of it (viscosity, conduction and the
-  // interface's heat) and, where a type expands, the reversible thermoelastic heating of
-  // its density change; the plastic heat comes on top, through HeatModel::deposit
+  // interface's heat) and, where a type expands, the thermoelastic heating; the plastic
+  // heat comes on top, through HeatModel::deposit
   double heating_temperature(int i) const
   {
     if (!mat.dissipated) return heating(i);
     const double q = dqdt[i] + qext[i] / TriboSPH::atom_mass(atom, i);
-    return mat.expands ? q + thermoelastic_heating(i) : q;
+    return mat.expands ? q + thermoelastic_heating(i, q) : q;
   }
-  double thermoelastic_heating(int i) const;
+  // for a type that expands, where this fix integrates the density: C_p/C_v of local atom i
+  // (else 1), and what its temperature takes beyond the heat q, so that it rises with C_v by
+  // q plus the Kelvin heat: (C_p/C_v)(q + Kelvin) - q
+  double isobaric_ratio(int i) const;
+  double thermoelastic_heating(int i, double q) const;
   double *dissipation_rate() const { return dqdt; }
   const TriboSPH::Materials &materials() const { return mat; }
 
@@ -201,6 +208,7 @@ class FixTriboSPH : public Fix {
 
   int nmax;
   double *drho, *dedt, **dsdt, *qext, *kappa, *hlen, *dqdt;
+  double *kelvin;    // the Kelvin heat rate of the step's force pass (heat dissipated, expansion)
   int comm_mode;
 
   void find_state();
@@ -215,6 +223,7 @@ class FixTriboSPH : public Fix {
   void set_timestep(double);
   void count_dissipated(bool setup);
   void count_outside(bool setup);
+  void fill_kelvin();
 };
 
 }    // namespace LAMMPS_NS

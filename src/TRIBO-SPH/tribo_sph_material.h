@@ -167,6 +167,16 @@ namespace TriboSPH {
       return 3.0 * expansion_coefficient(temp) * bulk(temp) * temp * drho_dt /
           (thermal_stretch(temp) * reference_density(temp) * rho);
     }
+    // C_p - C_v per unit mass of the same equation of state, T (dp/dT)_v (dv/dT)_p =
+    // 9 alpha^2 K T / ((1 + eps_th)^2 rho0(T)): with the Kelvin heat above the temperature
+    // rises with C_v, and a measured (isobaric) C_p holds the work of the free expansion
+    // already; 1-2 % of iron's C_p at 300-400 K
+    double heat_capacity_difference(double temp) const
+    {
+      if (!expands) return 0.0;
+      const double a = expansion_coefficient(temp), l = thermal_stretch(temp);
+      return 9.0 * a * a * bulk(temp) * temp / (l * l * reference_density(temp));
+    }
   };
 
 }    // namespace TriboSPH
