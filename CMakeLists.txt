@@ -4,7 +4,7 @@
 # or, against your own LAMMPS (2 Aug 2023 or later, built with PKG_PLUGIN):
 #   cmake -S . -B build -D LAMMPS_SOURCE_DIR=<lammps>/src [-D LAMMPS_LIBRARY=<liblammps.so>]
 cmake_minimum_required(VERSION 3.16)
-project(tribosph VERSION 0.1 LANGUAGES CXX)
+project(tribosph VERSION 0.1.0 LANGUAGES CXX)    # CITATION.cff and CHANGELOG.md say the same
 
 if(CMAKE_SOURCE_DIR STREQUAL CMAKE_BINARY_DIR)
   message(FATAL_ERROR "In-source builds are not allowed; use a build directory")
@@ -138,9 +138,25 @@ endif()
 set_source_files_properties(${CMAKE_SOURCE_DIR}/src/TRIBO-SPH/tribosphplugin.cpp PROPERTIES
                             COMPILE_DEFINITIONS "TRIBO_SPH_REQUIRED_ISA=\"${TRIBO_SPH_REQUIRED_ISA}\"")
 
+# the version and git commit that the plugin prints when it loads: a header that
+# cmake/tribo_sph_version.cmake writes at configure time and again at every build, rewritten
+# only when its text changes (a new commit, sources modified or not), so that a commit
+# recompiles tribosphplugin.cpp alone, the only file that includes it
+find_package(Git QUIET)
+set(TRIBO_SPH_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+set(_version_args -D "SOURCE_DIR=${CMAKE_SOURCE_DIR}"
+                  -D "OUTPUT=${TRIBO_SPH_GENERATED_DIR}/tribo_sph_version.h"
+                  -D "VERSION=${PROJECT_VERSION}" -D "GIT_EXECUTABLE=${GIT_EXECUTABLE}"
+                  -P ${CMAKE_SOURCE_DIR}/cmake/tribo_sph_version.cmake)
+execute_process(COMMAND ${CMAKE_COMMAND} ${_version_args})
+add_custom_target(tribo_sph_version COMMAND ${CMAKE_COMMAND} ${_version_args}
+                  BYPRODUCTS ${TRIBO_SPH_GENERATED_DIR}/tribo_sph_version.h VERBATIM)
+
 function(add_tribosph_plugin target outname)
   add_library(${target} MODULE ${TRIBO_SPH_SOURCES})
-  target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR}/src/TRIBO-SPH)
+  target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR}/src/TRIBO-SPH
+                                               ${TRIBO_SPH_GENERATED_DIR})
+  add_dependencies(${target} tribo_sph_version)
   if(TRIBO_SPH_OPENMP)
     target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR}/src/TRIBO-SPH/OPENMP
                                                  ${LAMMPS_SOURCE_DIR}/OPENMP)
@@ -155,6 +171,9 @@ endfunction()
 # a name ending in plugin.so, so that LAMMPS_PLUGIN_PATH auto-loading finds it
 add_tribosph_plugin(tribosphplugin tribosphplugin)
 install(TARGETS tribosphplugin LIBRARY DESTINATION lib/lammps/plugins)
+# and the potentials, the analysis package, the examples, the HTML manual and an env script for
+# the prefix (cmake --install build --prefix P; cmake/TriboSPHInstall.cmake)
+include(${CMAKE_SOURCE_DIR}/cmake/TriboSPHInstall.cmake)
 
 if(ENABLE_TESTING)
   enable_testing()

@@ -253,3 +253,60 @@ if(TRIBO_SPH_SANITIZE)
     set_property(TEST test_host APPEND PROPERTY ENVIRONMENT "LD_PRELOAD=${SANITIZER_PRELOAD}")
   endif()
 endif()
+
+# The install and the version (test_install.sh, test_version.sh; label install).
+# test_install: cmake --install of this build tree into a temporary prefix, then
+# examples/heat-conduction run from a copy outside the checkout with nothing but the installed
+# env script (env -i), its paths checked to point into the prefix, and Debian's python3 importing
+# tribo_sph from there.  test_version: the version line at plugin load (screen and log, once on
+# 2 ranks, also from a refused plugin), CITATION.cff and CHANGELOG.md at PROJECT_VERSION.
+# Under TRIBO_SPH_SANITIZE the sanitizer runtimes go to the lmp runs only.
+if(TRIBO_SPH_ENV_LMP)
+  set(_lmp_env "")
+  if(TRIBO_SPH_SANITIZE)
+    string(REPLACE ";" " " _lmp_env "LD_PRELOAD=${SANITIZER_PRELOAD};${SANITIZER_ENV}")
+  endif()
+  if(EXISTS /usr/bin/python3)
+    add_test(NAME test_install
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh ${CMAKE_COMMAND}
+                     ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${TRIBO_SPH_DOC_HTML})
+    set_tests_properties(test_install PROPERTIES TIMEOUT 300 LABELS install
+                         ENVIRONMENT "TRIBO_SPH_TEST_LMP_ENV=${_lmp_env}")
+  endif()
+  set(_np2 "")
+  if(BUILD_MPI AND MPIEXEC_EXECUTABLE)
+    set(_np2 ${MPIEXEC_EXECUTABLE} ${MPIEXEC_FLAGS})
+  endif()
+  add_test(NAME test_version
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_version.sh ${TRIBO_SPH_ENV_LMP}
+                   $<TARGET_FILE:tribosphplugin> $<TARGET_FILE:tribosph_wrongversion>
+                   ${PROJECT_VERSION} ${CMAKE_SOURCE_DIR} ${_np2})
+  set_tests_properties(test_version PROPERTIES TIMEOUT 120 LABELS install
+                       ENVIRONMENT "${TEST_ENV};TRIBO_SPH_TEST_LMP_ENV=${_lmp_env}")
+endif()
+
+# every LAMMPS block of doc/*.rst and README.md runs (test_doc_inputs.py: a complete input as
+# it is with short runs, a fragment inside a small scene that the harness supplies, a syntax
+# template against the plugin's styles; skips marked in the page; about 15 s on 2 cores).
+# Defined after the sanitizer block above, so it takes that block's settings here.
+add_scene_test(test_doc_inputs 300)
+if(TEST test_doc_inputs AND TRIBO_SPH_SANITIZE)
+  # lmp under the sanitizers takes about 12 s a run here: some 35 runs on 2 workers
+  set_property(TEST test_doc_inputs APPEND PROPERTY ENVIRONMENT ${SANITIZER_ENV})
+  set_tests_properties(test_doc_inputs PROPERTIES TIMEOUT 900)
+endif()
+
+# The HTML manual in a real browser (tools/test-manual.sh; label doc): tools/build-doc.sh
+# builds it into TRIBO_SPH_DOC_HTML (default build/doc/html, where cmake --install finds it;
+# Sphinx with warnings as errors), tools/check-manual.py --self-test shows that the checker
+# finds planted defects (a missing image, a broken link, ...), then every page opens in
+# headless Chromium over http and as file://: no console error, every image decoded, every
+# internal link and anchor resolves, the math typeset by MathJax, no request to the network.
+# About 2 min on 2 cores; needs python3-sphinx, python3-myst-parser, libjs-mathjax and chromium
+# (tools/setup.sh installs them) and fails without them.
+if(NOT TRIBO_SPH_DOC_HTML)
+  set(TRIBO_SPH_DOC_HTML ${CMAKE_BINARY_DIR}/doc/html)
+endif()
+add_test(NAME test_manual
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tools/test-manual.sh ${TRIBO_SPH_DOC_HTML})
+set_tests_properties(test_manual PROPERTIES TIMEOUT 1200 LABELS doc)

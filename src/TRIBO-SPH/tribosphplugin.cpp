@@ -9,6 +9,7 @@
 
 #include "error.h"
 #include "lammps.h"
+#include "utils.h"
 #include "version.h"
 
 #include "compute_tribo_friction.h"
@@ -31,6 +32,15 @@
 #include <cstring>
 
 using namespace LAMMPS_NS;
+
+// the plugin's version and git commit (CMake writes the header: cmake/tribo_sph_version.cmake);
+// a compilation without it, e.g. tools/check-lammps-headers.sh, says unknown
+#if __has_include("tribo_sph_version.h")
+#include "tribo_sph_version.h"
+#endif
+#ifndef TRIBO_SPH_VERSION_STRING
+#define TRIBO_SPH_VERSION_STRING "TRIBO-SPH version unknown (commit unknown)"
+#endif
 
 // the LAMMPS version whose headers this plugin was compiled against; a test build overrides it
 #ifndef TRIBO_SPH_BUILT_FOR
@@ -81,6 +91,13 @@ extern "C" void lammpsplugin_init(void *lmpptr, void *handle, void *regfunc)
 {
   auto *lmp = (LAMMPS *) lmpptr;
   auto register_plugin = (lammpsplugin_regfunc) regfunc;
+
+  // which plugin this is, in the log and on the screen, also when it is refused below; rank 0
+  // only (the other ranks' screen is stdout too); a literal into the non-template logmesg:
+  // nothing compiled for the plugin's instruction set runs
+  int me = 0;
+  MPI_Comm_rank(lmp->world, &me);
+  if (me == 0) utils::logmesg(lmp, TRIBO_SPH_VERSION_STRING "\n");
 
   // plugin load itself only logs a version mismatch; a plugin built for other headers can
   // corrupt memory, so it registers nothing and says why
