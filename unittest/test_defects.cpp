@@ -35,6 +35,17 @@ std::vector<std::string> block(const std::string &boundary = "p p p")
           "mass 1 5.01",         "timestep 3e-5"};
 }
 
+// the contact of two 4x4 layers (type 1 below, type 2 above, the region up), units
+// micro, periodic in x and y
+std::vector<std::string> two_layers()
+{
+  return {"units micro", "atom_style atomic", "atom_modify map array", "boundary p p s",
+          "comm_modify vel yes", "lattice sc 0.855", "region box block 0 4 0 4 -0.5 4.5",
+          "create_box 2 box", "region low block INF INF INF INF -0.1 1.1",
+          "region up block INF INF INF INF 1.9 3.1", "create_atoms 1 region low",
+          "create_atoms 2 region up", "mass * 5.01"};
+}
+
 const char *IRON = "pair_coeff 1 1 7.86 1.075e8 5.25e7";
 const char *IRON_PLASTIC = "pair_coeff 1 1 7.86 1.075e8 5.25e7 plastic linear 1.75e5 1e6";
 const char *IRON_PLASTIC_HYBRID =
@@ -157,12 +168,8 @@ class ContactSkin : public Defects {
  protected:
   std::vector<double> slide(const std::string &skin)
   {
-    cmds({"units micro", "atom_style atomic", "atom_modify map array", "boundary p p s",
-          "comm_modify vel yes", "lattice sc 0.855", "region box block 0 4 0 4 -0.5 4.5",
-          "create_box 2 box", "region low block INF INF INF INF -0.1 1.1",
-          "region up block INF INF INF INF 1.9 3.1", "create_atoms 1 region low",
-          "create_atoms 2 region up", "mass * 5.01",
-          "pair_style hybrid/overlay tribo/sph tribo/contact",
+    cmds(two_layers());
+    cmds({"pair_style hybrid/overlay tribo/sph tribo/contact",
           "pair_coeff 1 1 tribo/sph 7.86 1.075e8 5.25e7 plastic linear 1.75e5 1e6",
           "pair_coeff 2 2 tribo/sph 7.86 1.075e8 5.25e7 plastic linear 1.75e5 1e6",
           "pair_coeff 1 2 tribo/contact 0.856 0.731", "group up region up",
@@ -261,11 +268,8 @@ class OutsideHeat : public Defects,
 TEST_P(OutsideHeat, TheHeldBodyReceivesItsShare)
 {
   const double f = GetParam();
-  cmds({"units micro", "atom_style atomic", "atom_modify map array", "boundary p p s",
-        "comm_modify vel yes", "lattice sc 0.855", "region box block 0 4 0 4 -0.5 4.5",
-        "create_box 2 box", "region low block INF INF INF INF -0.1 1.1",
-        "region up block INF INF INF INF 1.9 3.1", "create_atoms 1 region low",
-        "create_atoms 2 region up", "mass * 5.01", "group up region up",
+  cmds(two_layers());
+  cmds({"group up region up",
         "pair_style tribo/contact",
         fmt::format("pair_coeff 1 2 0.856 0.731 kn 1e5 kt 1e5 tau 1e3 partition {}", f),
         "pair_coeff 1 1 0.856 0.731 kn 1e5 kt 1e5 tau 1e3",
@@ -291,11 +295,8 @@ TEST_F(Defects, InterfaceHeatOfAHeldBodyIsBooked)
 {
   // the interface springs' friction heat (heat dissipation: the dashpot's, >= 0) goes half to
   // each atom of a pair; the substrate is outside the hub's group
-  cmds({"units micro", "atom_style atomic", "atom_modify map array", "boundary p p s",
-        "comm_modify vel yes", "lattice sc 0.855", "region box block 0 4 0 4 -0.5 4.5",
-        "create_box 2 box", "region low block INF INF INF INF -0.1 1.1",
-        "region up block INF INF INF INF 1.9 3.1", "create_atoms 1 region low",
-        "create_atoms 2 region up", "mass * 5.01", "group up region up",
+  cmds(two_layers());
+  cmds({"group up region up",
         "pair_style tribo/interface heat dissipation dashpot 0.5 0.5",
         // (like types: a range below the spacing, so that no dashpot acts inside a body)
         "pair_coeff 1 2 10.2 1.02 1.02 1.026", "pair_coeff 1 1 0 0 0 0.1",
@@ -312,11 +313,8 @@ TEST_F(Defects, InterfaceHeatOfAHeldBodyIsBooked)
 TEST_F(Defects, OutsideTotalSurvivesARestart)
 {
   auto scene = [this] {
-    cmds({"units micro", "atom_style atomic", "atom_modify map array", "boundary p p s",
-          "comm_modify vel yes", "lattice sc 0.855", "region box block 0 4 0 4 -0.5 4.5",
-          "create_box 2 box", "region low block INF INF INF INF -0.1 1.1",
-          "region up block INF INF INF INF 1.9 3.1", "create_atoms 1 region low",
-          "create_atoms 2 region up", "mass * 5.01", "group up region up",
+    cmds(two_layers());
+    cmds({"group up region up",
           "pair_style tribo/contact", "pair_coeff * * 0.856 0.731 kn 1e5 kt 1e5 tau 1e3",
           "fix sph up tribo/sph state no", "velocity up set 50 0 0 units box",
           "timestep 3e-5"});
@@ -419,12 +417,8 @@ INSTANTIATE_TEST_SUITE_P(StretchAndCompress, Thermoelastic, ::testing::Values(1.
 
 TEST_F(Defects, ContactConductionMessageNamesTheContact)
 {
-  cmds({"units micro", "atom_style atomic", "atom_modify map array", "boundary p p s",
-        "comm_modify vel yes", "lattice sc 0.855", "region box block 0 4 0 4 -0.5 4.5",
-        "create_box 2 box", "region low block INF INF INF INF -0.1 1.1",
-        "region up block INF INF INF INF 1.9 3.1", "create_atoms 1 region low",
-        "create_atoms 2 region up", "mass * 5.01",
-        "pair_style hybrid/overlay tribo/sph tribo/contact conduction yes",
+  cmds(two_layers());
+  cmds({"pair_style hybrid/overlay tribo/sph tribo/contact conduction yes",
         "pair_coeff 1 1 tribo/sph 7.86 1.075e8 5.25e7",
         "pair_coeff 2 2 tribo/sph 7.86 1.075e8 5.25e7", "pair_coeff 1 2 tribo/contact 0.856 0.731 tau 1e3",
         "fix sph all tribo/sph", "timestep 3e-5"});
