@@ -79,7 +79,11 @@ function(add_tribo_test name)
     "TRIBO_SPH_MISSING_ISA_PLUGIN=\"$<TARGET_FILE:tribosph_missingisa>\""
     "TRIBO_SPH_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\""
     "TRIBO_SPH_TEST_DATA=\"${CMAKE_CURRENT_SOURCE_DIR}\"")
-    add_dependencies(${name} tribosphplugin tribosph_wrongversion tribosph_missingisa)
+    add_dependencies(${name} tribosphplugin)
+    # the plugins that refuse to load are test_plugin's alone
+    if(name STREQUAL "test_plugin")
+      add_dependencies(${name} tribosph_wrongversion tribosph_missingisa)
+    endif()
   endif()
   set(tname ${name})
   if(T_ARGS)
