@@ -405,7 +405,7 @@ TEST_P(Thermoelastic, UniformStrainChangesTheTemperatureAdiabatically)
   // a volumetric strain of 3 erate t = 1.8e-3: about 0.6 K at 300 K
   ASSERT_GT(std::fabs(t - t0), 0.1);
   EXPECT_EQ(t < t0, erate > 0.0);
-  // (measured: 2.3e-8, the time integration)
+  // (measured: 7e-12 relative; the bound leaves room for other compilers and lane counts)
   EXPECT_NEAR(tcode - t0, t - t0, 1e-6 * std::fabs(t - t0));
 }
 
