@@ -7,6 +7,7 @@
 #include "tribo_test.h"
 
 #include "compute.h"
+#include "fix.h"
 #include "domain.h"
 #include "modify.h"
 
@@ -53,12 +54,14 @@ struct Options {
   double astress;    // Monaghan's artificial stress factor (0: off)
   bool mech = true;  // off: conduction alone (pair_style tribo/sph mechanics no)
   bool mixed = false;  // the pair terms in single precision (pair_style tribo/sph precision mixed)
+  bool correct = false;    // the corrected kernel gradient (pair_style tribo/sph correction gradient)
 };
 
 const double ETA = 1.2, KCUT = 3.0, VA = 0.1, VB = 0.1, EPS = 0.01;
 
+// nfallback: where given, the atoms whose correction fell back to the identity
 std::vector<Rates> brute_force(const std::vector<Particle> &p, const std::map<int, Material> &mat,
-                               const Options &o)
+                               const Options &o, int *nfallback = nullptr)
 {
   const size_t n = p.size();
   std::vector<double> h(n), c(n);
@@ -83,6 +86,31 @@ std::vector<Rates> brute_force(const std::vector<Particle> &p, const std::map<in
         rart[i] -= o.astress * es.eigenvalues()(k) * es.eigenvectors().col(k) *
             es.eigenvectors().col(k).transpose();
   }
+  // correction gradient: M_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij, inverted where its
+  // smallest eigenvalue is 0.1 or more (else the identity); the stress meets its own atom's
+  // inverse, the viscosity and the artificial stress are not corrected
+  std::vector<Matrix3d> minv(n, Matrix3d::Identity());
+  const auto grad_w = [&](size_t i, size_t j, double hij) {
+    const Vector3d rij = p[i].x - p[j].x;
+    const double r = rij.norm(), q = r / hij;
+    const double dwdr =
+        -2.0 * q / (std::pow(M_PI, 1.5) * std::pow(hij, 4)) * (3.5 - q * q) * std::exp(-q * q);
+    return Vector3d(dwdr * rij / r);
+  };
+  if (o.correct && o.mech)
+    for (size_t i = 0; i < n; i++) {
+      Matrix3d m = Matrix3d::Zero();
+      for (size_t j = 0; j < n; j++) {
+        const double hij = 0.5 * (h[i] + h[j]);
+        if (j == i || (p[i].x - p[j].x).norm() >= KCUT * hij) continue;
+        m += (p[j].mass / p[j].rho) * (p[j].x - p[i].x) * grad_w(i, j, hij).transpose();
+      }
+      Eigen::SelfAdjointEigenSolver<Matrix3d> es(m);
+      if (es.eigenvalues().minCoeff() >= 0.1)
+        minv[i] = m.inverse();
+      else if (nfallback)
+        (*nfallback)++;
+    }
   std::vector<Rates> out(n);
   for (size_t i = 0; i < n; i++) {
     Vector3d acc = Vector3d::Zero();
@@ -104,8 +132,8 @@ std::vector<Rates> brute_force(const std::vector<Particle> &p, const std::map<in
         const double phi = hij * vij.dot(rij) / (r * r + EPS * hij * hij);
         pi_ij = (-VA * 0.5 * (c[i] + c[j]) * phi + VB * phi * phi) / (0.5 * (p[i].rho + p[j].rho));
       }
-      Matrix3d t = sigma[i] / (p[i].rho * p[i].rho) + sigma[j] / (p[j].rho * p[j].rho) -
-          pi_ij * Matrix3d::Identity();
+      Matrix3d t = sigma[i] / (p[i].rho * p[i].rho) * minv[i] +
+          sigma[j] / (p[j].rho * p[j].rho) * minv[j] - pi_ij * Matrix3d::Identity();
       if (o.astress > 0.0) {
         const auto w = [&](double rr) {
           const double qq = rr / hij;
@@ -127,6 +155,10 @@ std::vector<Rates> brute_force(const std::vector<Particle> &p, const std::map<in
       }
     }
     const double g = mat.at(p[i].type).shear;
+    if (o.correct && o.mech) {
+      l = l * minv[i];
+      drho = -p[i].rho * l.trace();
+    }
     const Matrix3d d = 0.5 * (l + l.transpose());
     const Matrix3d w = 0.5 * (l - l.transpose());
     out[i].ds = 2.0 * g * (d - d.trace() / 3.0 * Matrix3d::Identity()) + p[i].s * w.transpose() +
@@ -184,10 +216,10 @@ TEST_P(PairBruteForce, RatesMatchIndependentSum)
     cmd(fmt::format("create_atoms {} single {:.17g} {:.17g} {:.17g} units box", a.type, a.x[0],
                     a.x[1], a.x[2]));
   cmd(fmt::format("pair_style tribo/sph h {} stress {} conduction {} astress {} mechanics {} "
-                  "precision {}",
+                  "precision {} correction {}",
                   o.adaptive ? "adaptive hmax 1.2" : "fixed", o.stress ? "elastic" : "none",
                   o.heat ? "yes" : "no", o.astress, o.mech ? "yes" : "no",
-                  o.mixed ? "mixed" : "double"));
+                  o.mixed ? "mixed" : "double", o.correct ? "gradient" : "none"));
   cmds({"pair_coeff 1 1 7.86 1.075e8 5.25e7", "pair_coeff 2 2 8.9 1.4e8 4.8e7", "pair_coeff 1 2",
         "fix sph all tribo/sph"});
   if (o.heat) cmd("fix heat all tribo/heat Fe.thermal");
@@ -205,7 +237,16 @@ TEST_P(PairBruteForce, RatesMatchIndependentSum)
   }
   cmd("run 0 post no");
 
-  const auto ref = brute_force(p, mat, o);
+  int nfallback = 0;
+  const auto ref = brute_force(p, mat, o, &nfallback);
+  if (o.correct) {
+    // the hub counts the atoms that fell back; this sparse cluster (about 4 spacings wide) has
+    // both kinds (16 of its 30 fall back)
+    const double counted = lmp->modify->get_fix_by_id("sph")->compute_vector(7);
+    EXPECT_EQ(counted, nfallback);
+    EXPECT_GT(nfallback, 0);
+    EXPECT_LT(nfallback, 30);
+  }
   double fscale = 0.0, rscale = 0.0, escale = 0.0, sscale = 0.0;
   for (const auto &r : ref) {
     fscale = std::max(fscale, r.force.norm());
@@ -270,13 +311,17 @@ INSTANTIATE_TEST_SUITE_P(
                       Options{false, true, false, true, 0.0, false},
                       Options{true, false, true, true, 0.0, true, true},
                       Options{false, true, true, true, 0.3, true, true},
-                      Options{true, false, false, true, 0.0, false, true}),
+                      Options{true, false, false, true, 0.0, false, true},
+                      Options{true, false, true, true, 0.0, true, false, true},
+                      Options{false, true, true, true, 0.3, true, false, true},
+                      Options{true, false, false, false, 0.0, true, false, true},
+                      Options{false, false, true, false, 0.0, true, true, true}),
     [](const ::testing::TestParamInfo<Options> &info) {
       const Options &o = info.param;
       return std::string(o.newton ? "NewtonOn" : "NewtonOff") + (o.adaptive ? "Adaptive" : "Fixed") +
           (o.stress ? "Stress" : "NoStress") + (o.heat ? "Heat" : "NoHeat") +
           (o.astress > 0.0 ? "ArtificialStress" : "") + (o.mech ? "" : "ConductionAlone") +
-          (o.mixed ? "Mixed" : "");
+          (o.mixed ? "Mixed" : "") + (o.correct ? "Corrected" : "");
     });
 
 // a 6 x 6 x 6 iron lattice, periodic in x and y, with smooth fields of temperature and density

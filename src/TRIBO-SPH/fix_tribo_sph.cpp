@@ -54,7 +54,7 @@ FixTriboSPH::FixTriboSPH(LAMMPS *lmp, int narg, char **arg) :
     ie(-1), is(-1), idrho0(-1), ide0(-1), ids0(-1), if0(-1), iep(-1), iepr(-1), plastic_work(0.0),
     cold_work(0.0), mat_owner(nullptr), heat(nullptr), heat_owner(nullptr), nmax(0),
     drho(nullptr), dedt(nullptr), dsdt(nullptr), qext(nullptr), kappa(nullptr), hlen(nullptr),
-    dqdt(nullptr), kelvin(nullptr), comm_mode(0)
+    dqdt(nullptr), kelvin(nullptr), comm_mode(0), nuncorrected(0)
 {
   if (const auto *other = find(lmp))
     error->all(FLERR, "Fix tribo/sph may be defined only once (fix {} exists); one fix "
@@ -87,10 +87,10 @@ FixTriboSPH::FixTriboSPH(LAMMPS *lmp, int narg, char **arg) :
   time_integrate = move;
   restart_global = 1;
   vector_flag = 1;
-  size_vector = 7;
+  size_vector = 8;
   global_freq = 1;
   extvector = -1;    // energies extensive, CFL time step intensive
-  extlist = new int[7]{1, 0, 1, 1, 1, 1, 1};
+  extlist = new int[8]{1, 0, 1, 1, 1, 1, 1, 1};
   comm_forward = 11;    // rho, S (6), T, kappa, eps_p and its rate
   propid = std::string(id) + "_STATE";
   rateid = std::string(id) + "_RATES";
@@ -851,7 +851,9 @@ void FixTriboSPH::reset_dt()
    0: internal energy sum m u (extensive), 1: CFL estimate of the stable time step,
    2: plastic work so far, 3: the part of it stored as cold work (1 - beta), 4: heat
    dissipated so far (heat dissipated), 5: energy delivered to atoms outside the group so far,
-   6: thermoelastic heat so far (heat dissipated with thermal expansion)
+   6: thermoelastic heat so far (heat dissipated with thermal expansion), 7: the atoms whose
+   kernel gradient fell back to the uncorrected one in the last force pass (pair tribo/sph
+   correction gradient)
 ------------------------------------------------------------------------- */
 
 double FixTriboSPH::compute_vector(int n)
@@ -862,6 +864,11 @@ double FixTriboSPH::compute_vector(int n)
   if (n == 4) return dissipated.total;
   if (n == 5) return outside.total;
   if (n == 6) return thermoelastic.total;
+  if (n == 7) {
+    bigint all = 0;
+    MPI_Allreduce(&nuncorrected, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+    return static_cast<double>(all);
+  }
   const double *e = internal_energy();
   const int *mask = atom->mask;
   double mine = 0.0, all;

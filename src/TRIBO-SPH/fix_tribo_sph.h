@@ -122,6 +122,8 @@ class FixTriboSPH : public Fix {
   // the plastic state (equivalent plastic strain and its rate) as a property fix ID_PLASTIC,
   // made when a type is plastic: by pair tribo/sph's pair_coeff, or here
   void ensure_plastic_state();
+  // owned atoms whose kernel gradient fell back to the uncorrected one in the last force pass
+  void set_uncorrected(bigint n) { nuncorrected = n; }
 
   // per-atom state, owned and ghost (ghosts filled by this fix's forward communication)
   double *density() const { return atom->dvector[irho]; }
@@ -210,6 +212,7 @@ class FixTriboSPH : public Fix {
   double *drho, *dedt, **dsdt, *qext, *kappa, *hlen, *dqdt;
   double *kelvin;    // the Kelvin heat rate of the step's force pass (heat dissipated, expansion)
   int comm_mode;
+  bigint nuncorrected;
 
   void find_state();
   void grow_scratch();

@@ -17,6 +17,7 @@
 #include "memory.h"
 #include "neigh_list.h"
 #include "neighbor.h"
+#include "tribo_sph_correction.h"
 #include "tribo_sph_dispatch.h"
 #include "tribo_sph_kernel.h"
 #include "tribo_sph_neigh.h"
@@ -47,14 +48,19 @@ static constexpr double RESTART_MODELS = 1000.0;
 static constexpr int RESTART_PRECISION = 16;
 // and the truncation of the kernel (older files: 0, cut)
 static constexpr int RESTART_TRUNCATION = 64;
+// and the kernel gradient correction (older files: 0, none)
+static constexpr int RESTART_CORRECTION = 128;
+// what the pair's reverse communication carries
+enum { COMM_SUMS, COMM_MOMENT };
 
 /* ---------------------------------------------------------------------- */
 
 PairTriboSPH::PairTriboSPH(LAMMPS *lmp) :
     Pair(lmp), rho0(nullptr), bulk(nullptr), shear(nullptr), matflag(nullptr), hcut(nullptr),
     drho(nullptr), dedt(nullptr), dqdt(nullptr), dsdt(nullptr), nmax(0), lgrad(nullptr),
-    prep(nullptr), aprep(nullptr), sret(nullptr), prepf(nullptr), aprepf(nullptr), heat_on(0),
-    fix_sph(nullptr)
+    prep(nullptr), aprep(nullptr), sret(nullptr), prepf(nullptr), aprepf(nullptr), cmom(nullptr),
+    cinv(nullptr), acor(nullptr), acorf(nullptr), nuncorrected(0), comm_what(COMM_SUMS),
+    heat_on(0), fix_sph(nullptr)
 {
   restartinfo = 1;
   writedata = 1;
@@ -69,6 +75,8 @@ PairTriboSPH::PairTriboSPH(LAMMPS *lmp) :
   // room for every sum: the switches may change between runs
   comm_reverse = 0;
   for (int w : SUM_WIDTH) comm_reverse += w;
+  comm_reverse = MAX(comm_reverse, 6);    // or the moment matrix M
+  comm_forward = 6;                       // its inverse
 }
 
 /* ----------------------------------------------------------------------
@@ -91,6 +99,7 @@ void PairTriboSPH::set_defaults()
   heat_rule = HEAT_TOTAL;
   precision = PRECISION_DOUBLE;
   truncation = TRUNCATION_CUT;
+  correction = CORRECTION_NONE;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -227,6 +236,16 @@ void PairTriboSPH::settings(int narg, char **arg)
         truncation = TRUNCATION_SHIFTED;
       else
         error->all(FLERR, "Pair style tribo/sph truncation must be 'cut' or 'shifted', got '{}'",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "correction") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style tribo/sph correction", error);
+      if (strcmp(arg[iarg + 1], "none") == 0)
+        correction = CORRECTION_NONE;
+      else if (strcmp(arg[iarg + 1], "gradient") == 0)
+        correction = CORRECTION_GRADIENT;
+      else
+        error->all(FLERR, "Pair style tribo/sph correction must be 'none' or 'gradient', got '{}'",
                    arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(arg[iarg], "precision") == 0) {
@@ -588,6 +607,10 @@ void PairTriboSPH::free_scratch()
   memory->destroy(sret);
   memory->destroy(prepf);
   memory->destroy(aprepf);
+  memory->destroy(cmom);
+  memory->destroy(cinv);
+  memory->destroy(acor);
+  memory->destroy(acorf);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -603,7 +626,13 @@ void PairTriboSPH::grow_scratch()
   const bool mixed = precision == PRECISION_MIXED;
   if (!mixed && !prep) memory->create(prep, nmax, NPREP, "tribo/sph:prep");
   if (mixed && !prepf) memory->create(prepf, nmax, NPREPF, "tribo/sph:prepf");
-  if (stress_flag && !lgrad) memory->create(lgrad, nmax, 9, "tribo/sph:lgrad");
+  if (sum_on(SUM_L) && !lgrad) memory->create(lgrad, nmax, 9, "tribo/sph:lgrad");
+  if (corrected()) {
+    if (!cmom) memory->create(cmom, nmax, 6, "tribo/sph:cmom");
+    if (!cinv) memory->create(cinv, nmax, 6, "tribo/sph:cinv");
+    if (!mixed && !acor) memory->create(acor, nmax, 9, "tribo/sph:acor");
+    if (mixed && !acorf) memory->create(acorf, nmax, 9, "tribo/sph:acorf");
+  }
   if (astress > 0.0 && !mixed && !aprep) memory->create(aprep, nmax, NAPREP, "tribo/sph:aprep");
   if (astress > 0.0 && mixed && !aprepf)
     memory->create(aprepf, nmax, NAPREPF, "tribo/sph:aprepf");
@@ -628,6 +657,7 @@ template <int THERMAL, int PLASTIC> void PairTriboSPH::prepare_atoms(int nall)
   const double dt = update->dt;
   // the mixed pass: the record is built in double here, then stored in single precision
   const bool mixed = precision == PRECISION_MIXED;
+  const bool corr = corrected();
   double local[NPREP] = {}, alocal[NAPREP] = {};
 
   for (int i = 0; i < nall; i++) {
@@ -676,6 +706,14 @@ template <int THERMAL, int PLASTIC> void PairTriboSPH::prepare_atoms(int nall)
     if (heat_on) {
       pi[PT] = temp[i];
       pi[PK] = kappa[i];
+    }
+    if (corr) {
+      double ac[9];
+      symmetric_times_symmetric(pi + PA0, cinv[i], ac);
+      if (mixed)
+        for (int k = 0; k < 9; k++) acorf[i][k] = static_cast<float>(ac[k]);
+      else
+        for (int k = 0; k < 9; k++) acor[i][k] = ac[k];
     }
     if (mixed) store_single(i, pi, ari);
   }
@@ -759,24 +797,95 @@ void PairTriboSPH::start_pass()
 
   const int nall = atom->nlocal + atom->nghost;
   const int nzero = force->newton_pair ? nall : atom->nlocal;
+  if (corrected())
+    correct_kernel();
+  else
+    fix_sph->set_uncorrected(0);
   const int key = (thermal_on() ? 2 : 0) | (plastic_on() ? 1 : 0);
   TriboSPH::dispatch<4>(key, [&](auto k) {
     constexpr int K = decltype(k)::value;
     prepare_atoms<(K >> 1) & 1, K & 1>(nall);
   });
   // (the hub zeroed its rates, d rho/dt and du/dt, in pre_force)
-  if (stress_flag)
+  if (sum_on(SUM_L))
     for (int i = 0; i < nzero; i++)
       for (int k = 0; k < 9; k++) lgrad[i][k] = 0.0;
 }
 
 /* ----------------------------------------------------------------------
-   after the pass: ghost contributions to their owners, then the stress rates
+   correction gradient, before the pass: the moment matrix M_i of every owned atom over the
+   pairs of the list (a sweep of its own: the pass needs M^-1 of both atoms of a pair), its
+   inverse or the identity where M is ill-conditioned, and that inverse on the ghosts
+------------------------------------------------------------------------- */
+
+void PairTriboSPH::correct_kernel()
+{
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const int newton = force->newton_pair;
+  const double *const *x = atom->x;
+  const int *type = atom->type;
+  const double *rho = fix_sph->density();
+  const double *h = fix_sph->smoothing_length();
+  const double shift = truncation == TRUNCATION_SHIFTED ? kernel_shift(kcut) : 0.0;
+  const double kcutsq = kcut * kcut;
+  const int nzero = newton ? nall : nlocal;
+  for (int i = 0; i < nzero; i++)
+    for (int k = 0; k < 6; k++) cmom[i][k] = 0.0;
+
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    const double voli = atom_mass(atom, i) / rho[i];
+    double mi[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      const double hij = 0.5 * (h[i] + h[j]);
+      if (rsq >= kcutsq * hij * hij) continue;
+      const double fk = kernel_f_inv(rsq, 1.0 / hij, shift);
+      moment_add(mi, -fk * atom_mass(atom, j) / rho[j], dx, dy, dz);
+      if (newton || j < nlocal) moment_add(cmom[j], -fk * voli, dx, dy, dz);
+    }
+    for (int k = 0; k < 6; k++) cmom[i][k] += mi[k];
+  }
+  if (newton) {
+    comm_what = COMM_MOMENT;
+    comm->reverse_comm(this);
+    comm_what = COMM_SUMS;
+  }
+
+  nuncorrected = 0;
+  for (int i = 0; i < nlocal; i++) {
+    // an atom without a material: the identity, which no pair of this style reads
+    const bool taken = correction_inverse(cmom[i], CORRECTION_FLOOR, cinv[i]);
+    if (!taken && matflag[type[i]]) nuncorrected++;
+  }
+  comm->forward_comm(this);
+  fix_sph->set_uncorrected(nuncorrected);
+}
+
+/* ----------------------------------------------------------------------
+   after the pass: ghost contributions to their owners, the corrected velocity gradient and
+   density rate (correction gradient), then the stress rates
 ------------------------------------------------------------------------- */
 
 void PairTriboSPH::finish_rates()
 {
   if (force->newton_pair) comm->reverse_comm(this);
+
+  if (corrected()) {
+    // L M^-1, exact for a linear velocity field; d rho/dt = -rho tr(L) from it
+    const double *rho = fix_sph->density();
+    for (int i = 0; i < atom->nlocal; i++) {
+      if (!matflag[atom->type[i]]) continue;
+      double l[9];
+      times_symmetric(lgrad[i], cinv[i], l);
+      for (int k = 0; k < 9; k++) lgrad[i][k] = l[k];
+      drho[i] = -rho[i] * (l[0] + l[4] + l[8]);
+    }
+  }
 
   if (stress_flag) {
     // the rate of the state the forces saw (returned to yield where plastic), with G(T)
@@ -795,8 +904,9 @@ void PairTriboSPH::finish_rates()
 }
 
 /* ----------------------------------------------------------------------
-   the switched-off physics costs nothing: one instantiation per combination (bit 6: mixed
-   precision, 5: heat dissipated, 4: evflag, 3: stress, 2: heat, 1: newton, 0: artificial
+   the switched-off physics costs nothing: one instantiation per combination (bit 7: the
+   corrected kernel gradient, 6: mixed precision, 5: heat dissipated, 4: evflag, 3: the
+   velocity gradient (stress, or the correction), 2: heat, 1: newton, 0: artificial
    stress), chosen by TriboSPH::dispatch
 ------------------------------------------------------------------------- */
 
@@ -809,18 +919,18 @@ void PairTriboSPH::eval_range(int ifrom, int ito, const Accum &acc)
     TriboSPH::dispatch<8>(key | (precision == PRECISION_MIXED ? 4 : 0), [&](auto k) {
       constexpr int K = decltype(k)::value;
       using R = std::conditional_t<(K >> 2) & 1, float, double>;
-      eval<R, 0, 0, 1, K & 1, 0, 0, (K >> 1) & 1>(ifrom, ito, acc);
+      eval<R, 0, 0, 1, K & 1, 0, 0, (K >> 1) & 1, 0>(ifrom, ito, acc);
     });
     return;
   }
-  const int key = (precision == PRECISION_MIXED ? 64 : 0) | (heat_rule == HEAT_DISSIPATED ? 32 : 0) |
-      (evflag ? 16 : 0) | (stress_flag ? 8 : 0) | (heat_on ? 4 : 0) |
-      (force->newton_pair ? 2 : 0) | (astress > 0.0 ? 1 : 0);
-  TriboSPH::dispatch<128>(key, [&](auto k) {
+  const int key = (corrected() ? 128 : 0) | (precision == PRECISION_MIXED ? 64 : 0) |
+      (heat_rule == HEAT_DISSIPATED ? 32 : 0) | (evflag ? 16 : 0) | (sum_on(SUM_L) ? 8 : 0) |
+      (heat_on ? 4 : 0) | (force->newton_pair ? 2 : 0) | (astress > 0.0 ? 1 : 0);
+  TriboSPH::dispatch<256>(key, [&](auto k) {
     constexpr int K = decltype(k)::value;
     using R = std::conditional_t<(K >> 6) & 1, float, double>;
-    eval<R, (K >> 4) & 1, (K >> 3) & 1, (K >> 2) & 1, (K >> 1) & 1, K & 1, 1, (K >> 5) & 1>(
-        ifrom, ito, acc);
+    eval<R, (K >> 4) & 1, (K >> 3) & 1, (K >> 2) & 1, (K >> 1) & 1, K & 1, 1, (K >> 5) & 1,
+         (K >> 7) & 1>(ifrom, ito, acc);
   });
 }
 
@@ -867,7 +977,7 @@ template <class R> struct Scratch {
 template <class R> struct AtomData;
 
 template <> struct AtomData<double> {
-  const double *pr, *v, *ap;
+  const double *pr, *v, *ap, *ac;
   double a(int j, int c) const { return pr[NPREP * j + PA0 + c]; }
   double c(int j) const { return pr[NPREP * j + PC]; }
   double m(int j) const { return pr[NPREP * j + PM]; }
@@ -879,10 +989,11 @@ template <> struct AtomData<double> {
   double v3(int j, int c) const { return v[3 * j + c]; }
   double r(int j, int c) const { return ap[NAPREP * j + AR0 + c]; }
   double dp(int j) const { return ap[NAPREP * j + ADP]; }
+  double ca(int j, int c) const { return ac[9 * j + c]; }
 };
 
 template <> struct AtomData<float> {
-  const float *pr, *ap;
+  const float *pr, *ap, *ac;
   float a(int j, int c) const { return pr[NPREPF * j + FA0 + c]; }
   float c(int j) const { return pr[NPREPF * j + FC]; }
   float m(int j) const { return pr[NPREPF * j + FM]; }
@@ -894,22 +1005,25 @@ template <> struct AtomData<float> {
   float v3(int j, int c) const { return pr[NPREPF * j + FVX + c]; }
   float r(int j, int c) const { return ap[NAPREPF * j + FAR0 + c]; }
   float dp(int j) const { return ap[NAPREPF * j + FADP]; }
+  float ca(int j, int c) const { return ac[9 * j + c]; }
 };
 
 // what sweep 2 reads of atom i, loaded once per atom
 template <class R> struct AtomI {
-  R vx, vy, vz, c, m, rho, vol, k, t, tlo, a[6], r[6], dp;
+  R vx, vy, vz, c, m, rho, vol, k, t, tlo, a[6], r[6], dp, ca[9];
 };
 
-template <class R, int HEAT, int ASTRESS> AtomI<R> load_atom(const AtomData<R> &d, int i)
+template <class R, int HEAT, int ASTRESS, int CORR>
+AtomI<R> load_atom(const AtomData<R> &d, int i)
 {
   AtomI<R> ai = {d.v3(i, 0), d.v3(i, 1), d.v3(i, 2), d.c(i), d.m(i), d.rho(i), d.vol(i),
                  HEAT ? d.k(i) : R(0), HEAT ? d.t(i) : R(0), HEAT ? d.tlo(i) : R(0),
-                 {}, {}, ASTRESS ? d.dp(i) : R(0)};
+                 {}, {}, ASTRESS ? d.dp(i) : R(0), {}};
   for (int k = 0; k < 6; k++) {
     ai.a[k] = d.a(i, k);
     ai.r[k] = ASTRESS ? d.r(i, k) : R(0);
   }
+  for (int k = 0; k < 9; k++) ai.ca[k] = CORR ? d.ca(i, k) : R(0);
   return ai;
 }
 
@@ -928,7 +1042,7 @@ template <class R> struct Settings {
 // reduced in double in both: i then gets exactly the sum of the values that j gets with the
 // opposite sign, so momentum closes to double round-off (lane sums in float were 7 % faster
 // on AVX-512 and left momentum off by 1e-7 of the forces, doc/performance.md)
-template <class R, int STRESS, int HEAT, int ASTRESS, int MECH, int DISS>
+template <class R, int STRESS, int HEAT, int ASTRESS, int MECH, int DISS, int CORR>
 inline void pair_terms(const AtomData<R> &data, const Settings<R> &set, const AtomI<R> &ai, int n,
                        const Scratch<R> &sc, SumsI &out)
 {
@@ -948,6 +1062,8 @@ inline void pair_terms(const AtomData<R> &data, const Settings<R> &set, const At
           a5i = ai.a[5];
   const R r0i = ai.r[0], r1i = ai.r[1], r2i = ai.r[2], r3i = ai.r[3], r4i = ai.r[4],
           r5i = ai.r[5], dpi = ai.dp;
+  const R c0i = ai.ca[0], c1i = ai.ca[1], c2i = ai.ca[2], c3i = ai.ca[3], c4i = ai.ca[4],
+          c5i = ai.ca[5], c6i = ai.ca[6], c7i = ai.ca[7], c8i = ai.ca[8];
   const R va = set.va, vb = set.vb, ve = set.eps, kshift = set.kshift;
   constexpr R HALF = R(0.5);
 
@@ -971,11 +1087,10 @@ inline void pair_terms(const AtomData<R> &data, const Settings<R> &set, const At
       const R piij =
           monaghan_pi(vdotr, rsq, hij, HALF * (ci + d.c(j)), HALF * (rhoi + rhoj), va, vb, ve);
 
-      // T_ij . grad_i W with T_ij = A_i + A_j - Pi_ij I
-      R sxx = a0i + d.a(j, 0) - piij, syy = a1i + d.a(j, 1) - piij, szz = a2i + d.a(j, 2) - piij,
-        sxy = a3i + d.a(j, 3), sxz = a4i + d.a(j, 4), syz = a5i + d.a(j, 5);
+      // the symmetric part of T_ij: -Pi_ij I, and (R_i + R_j) f^4 with astress,
+      // f = W(r) / W(mean spacing), strongest between close pairs
+      R sxx = -piij, syy = -piij, szz = -piij, sxy = R(0), sxz = R(0), syz = R(0);
       if (ASTRESS) {
-        // (R_i + R_j) f^4, f = W(r) / W(mean spacing): strongest between close pairs
         const R dp = HALF * (dpi + d.dp(j));
         const R fw = kernel_w_rsq(rsq, hij) / kernel_w_rsq(dp * dp, hij);
         const R f4 = (fw * fw) * (fw * fw);
@@ -986,9 +1101,27 @@ inline void pair_terms(const AtomData<R> &data, const Settings<R> &set, const At
         sxz += f4 * (r4i + d.r(j, 4));
         syz += f4 * (r5i + d.r(j, 5));
       }
-      const R tgx = fk * (sxx * dx + sxy * dy + sxz * dz);
-      const R tgy = fk * (sxy * dx + syy * dy + syz * dz);
-      const R tgz = fk * (sxz * dx + syz * dy + szz * dz);
+      // T_ij . grad_i W with T_ij = A_i + A_j + that part; corrected, A_i M_i^-1 + A_j M_j^-1,
+      // a general matrix, so that each atom's stress meets the gradient it makes exact
+      R tgx, tgy, tgz;
+      if constexpr (CORR) {
+        tgx = fk * ((c0i + d.ca(j, 0) + sxx) * dx + (c1i + d.ca(j, 1) + sxy) * dy +
+                    (c2i + d.ca(j, 2) + sxz) * dz);
+        tgy = fk * ((c3i + d.ca(j, 3) + sxy) * dx + (c4i + d.ca(j, 4) + syy) * dy +
+                    (c5i + d.ca(j, 5) + syz) * dz);
+        tgz = fk * ((c6i + d.ca(j, 6) + sxz) * dx + (c7i + d.ca(j, 7) + syz) * dy +
+                    (c8i + d.ca(j, 8) + szz) * dz);
+      } else {
+        sxx += a0i + d.a(j, 0);
+        syy += a1i + d.a(j, 1);
+        szz += a2i + d.a(j, 2);
+        sxy += a3i + d.a(j, 3);
+        sxz += a4i + d.a(j, 4);
+        syz += a5i + d.a(j, 5);
+        tgx = fk * (sxx * dx + sxy * dy + sxz * dz);
+        tgy = fk * (sxy * dx + syy * dy + syz * dz);
+        tgz = fk * (sxz * dx + syz * dy + szz * dz);
+      }
 
       const R mm = mi * mj;
       const R fx = mm * tgx, fy = mm * tgy, fz = mm * tgz;
@@ -1110,7 +1243,8 @@ template <class R> int pad_lanes(int n, int i, const Scratch<R> &sc)
 
 }    // namespace
 
-template <class R, int EVFLAG, int STRESS, int HEAT, int NEWTON, int ASTRESS, int MECH, int DISS>
+template <class R, int EVFLAG, int STRESS, int HEAT, int NEWTON, int ASTRESS, int MECH, int DISS,
+          int CORR>
 void PairTriboSPH::eval(int ifrom, int ito, const Accum &acc)
 {
   constexpr bool MIXED = std::is_same<R, float>::value;
@@ -1119,11 +1253,11 @@ void PairTriboSPH::eval(int ifrom, int ito, const Accum &acc)
   const R *hh;
   int hstride;
   if constexpr (MIXED) {
-    d = {rows(prepf), rows(aprepf)};
+    d = {rows(prepf), rows(aprepf), rows(acorf)};
     hh = rows(prepf) + FH;
     hstride = NPREPF;
   } else {
-    d = {rows(prep), rows(atom->v), rows(aprep)};
+    d = {rows(prep), rows(atom->v), rows(aprep), rows(acor)};
     hh = rows(prep) + PH;
     hstride = NPREP;
   }
@@ -1151,13 +1285,13 @@ void PairTriboSPH::eval(int ifrom, int ito, const Accum &acc)
 
   for (int ii = ifrom; ii < ito; ii++) {
     const int i = ilist[ii];
-    const AtomI<R> ai = load_atom<R, HEAT, ASTRESS>(d, i);
+    const AtomI<R> ai = load_atom<R, HEAT, ASTRESS, CORR>(d, i);
     const int n = compact_neighbours(firstneigh[i], numneigh[i], NEIGHMASK, x, hh, hstride,
                                      x[3 * i], x[3 * i + 1], x[3 * i + 2], hh[(bigint) hstride * i],
                                      kcutsq, cols);
     SumsI si;
     const int npad = MIXED ? pad_lanes(n, i, sc) : n;
-    pair_terms<R, STRESS, HEAT, ASTRESS, MECH, DISS>(d, set, ai, npad, sc, si);
+    pair_terms<R, STRESS, HEAT, ASTRESS, MECH, DISS, CORR>(d, set, ai, npad, sc, si);
     scatter<R, STRESS, NEWTON, MECH, DISS>(n, nlocal, sc, f, acc.sum);
 
     // sweep 3, the part for atom i: its sums, and the virial of its pairs
@@ -1201,8 +1335,30 @@ double PairTriboSPH::tally_virial(int i, int j, int nlocal, int newton, const do
 
 /* ---------------------------------------------------------------------- */
 
+int PairTriboSPH::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
+                                    int * /*pbc*/)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++)
+    for (int c = 0; c < 6; c++) buf[m++] = cinv[list[k]][c];
+  return m;
+}
+
+void PairTriboSPH::unpack_forward_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++)
+    for (int c = 0; c < 6; c++) cinv[i][c] = buf[m++];
+}
+
 int PairTriboSPH::pack_reverse_comm(int n, int first, double *buf)
 {
+  if (comm_what == COMM_MOMENT) {
+    int m = 0;
+    for (int i = first; i < first + n; i++)
+      for (int c = 0; c < 6; c++) buf[m++] = cmom[i][c];
+    return m;
+  }
   double *sum[NSUMS];
   sum_arrays(sum);
   return TriboSPH::pack_sums(sum, SUM_WIDTH, NSUMS, n, first, buf);
@@ -1210,6 +1366,12 @@ int PairTriboSPH::pack_reverse_comm(int n, int first, double *buf)
 
 void PairTriboSPH::unpack_reverse_comm(int n, int *list, double *buf)
 {
+  if (comm_what == COMM_MOMENT) {
+    int m = 0;
+    for (int k = 0; k < n; k++)
+      for (int c = 0; c < 6; c++) cmom[list[k]][c] += buf[m++];
+    return;
+  }
   double *sum[NSUMS];
   sum_arrays(sum);
   TriboSPH::unpack_sums(sum, SUM_WIDTH, NSUMS, n, list, buf);
@@ -1281,8 +1443,8 @@ void PairTriboSPH::write_restart_settings(FILE *fp)
   fwrite(&mech_flag, sizeof(int), 1, fp);
   fwrite(&boxmax_seen, sizeof(double), 1, fp);
   // the precision rides in the heat rule's word (older files: 0, double)
-  const int rule_word =
-      heat_rule + RESTART_PRECISION * precision + RESTART_TRUNCATION * truncation;
+  const int rule_word = heat_rule + RESTART_PRECISION * precision +
+      RESTART_TRUNCATION * truncation + RESTART_CORRECTION * correction;
   fwrite(&rule_word, sizeof(int), 1, fp);
 }
 
@@ -1311,11 +1473,13 @@ void PairTriboSPH::read_restart_settings(FILE *fp)
       utils::sfread(FLERR, &rule_word, sizeof(int), 1, fp, nullptr, error);
       heat_rule = rule_word % RESTART_PRECISION;
       precision = (rule_word % RESTART_TRUNCATION) / RESTART_PRECISION;
-      truncation = rule_word / RESTART_TRUNCATION;
+      truncation = (rule_word % RESTART_CORRECTION) / RESTART_TRUNCATION;
+      correction = rule_word / RESTART_CORRECTION;
     }
   }
   MPI_Bcast(&precision, 1, MPI_INT, 0, world);
   MPI_Bcast(&truncation, 1, MPI_INT, 0, world);
+  MPI_Bcast(&correction, 1, MPI_INT, 0, world);
   MPI_Bcast(&restart_models, 1, MPI_INT, 0, world);
   MPI_Bcast(&heat_rule, 1, MPI_INT, 0, world);
   MPI_Bcast(&boxmax_seen, 1, MPI_DOUBLE, 0, world);
@@ -1376,6 +1540,27 @@ void *PairTriboSPH::extract(const char *name, int &dim)
   return nullptr;
 }
 
+/* ----------------------------------------------------------------------
+   per-atom results of the last force pass, for owned atoms: the velocity gradient L (9,
+   row-major dv_a/dx_b; with the stress or the correction) and the inverse moment matrix
+   M^-1 (6, xx yy zz xy xz yz; the identity where the correction fell back; correction
+   gradient)
+------------------------------------------------------------------------- */
+
+void *PairTriboSPH::extract_peratom(const char *name, int &ncol)
+{
+  if (strcmp(name, "velocity_gradient") == 0 && lgrad) {
+    ncol = 9;
+    return (void *) lgrad;
+  }
+  if (strcmp(name, "correction") == 0 && cinv && corrected()) {
+    ncol = 6;
+    return (void *) cinv;
+  }
+  ncol = 0;
+  return nullptr;
+}
+
 /* ---------------------------------------------------------------------- */
 
 double PairTriboSPH::memory_usage()
@@ -1386,7 +1571,10 @@ double PairTriboSPH::memory_usage()
   if (prepf) bytes += (double) nmax * NPREPF * sizeof(float);
   if (aprepf) bytes += (double) nmax * NAPREPF * sizeof(float);
   if (sret) bytes += (double) nmax * 6 * sizeof(double);
-  if (stress_flag) bytes += (double) nmax * 9 * sizeof(double);
+  if (lgrad) bytes += (double) nmax * 9 * sizeof(double);
+  if (cmom) bytes += (double) nmax * 12 * sizeof(double);
+  if (acor) bytes += (double) nmax * 9 * sizeof(double);
+  if (acorf) bytes += (double) nmax * 9 * sizeof(float);
   return bytes;
 }
 

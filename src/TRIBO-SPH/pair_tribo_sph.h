@@ -39,6 +39,9 @@ class PairTriboSPH : public Pair, public TriboSPH::HubClient {
   void write_data(FILE *) override;
   void write_data_all(FILE *) override;
   void *extract(const char *, int &) override;
+  void *extract_peratom(const char *, int &) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
   int pack_reverse_comm(int, int, double *) override;
   void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
@@ -54,7 +57,8 @@ class PairTriboSPH : public Pair, public TriboSPH::HubClient {
   static constexpr int SUM_WIDTH[NSUMS] = {1, 1, 9, 1};
   bool sum_on(int s) const
   {
-    return (s != SUM_L || stress_flag) && (s != SUM_DQ || heat_rule == HEAT_DISSIPATED);
+    return (s != SUM_L || stress_flag || corrected()) &&
+        (s != SUM_DQ || heat_rule == HEAT_DISSIPATED);
   }
   int sum_values() const;                 // values per atom of the sums that are on
   void sum_arrays(double **sum) const;    // this pass's arrays: fix tribo/sph's rates, own L
@@ -63,6 +67,9 @@ class PairTriboSPH : public Pair, public TriboSPH::HubClient {
   enum { HEAT_TOTAL, HEAT_DISSIPATED };
   enum { PRECISION_DOUBLE, PRECISION_MIXED };
   enum { TRUNCATION_CUT, TRUNCATION_SHIFTED };
+  enum { CORRECTION_NONE, CORRECTION_GRADIENT };
+  // the kernel gradient corrected in this pass (correction gradient, with mechanics)
+  bool corrected() const { return correction == CORRECTION_GRADIENT && mech_flag; }
 
  protected:
   // pair-style settings
@@ -81,6 +88,7 @@ class PairTriboSPH : public Pair, public TriboSPH::HubClient {
   int heat_rule;                // what T rises with: all of du/dt, or its dissipated part
   int precision;                // the pair terms in double, or in single (mixed)
   int truncation;               // the kernel gradient cut at the cutoff, or shifted to 0 there
+  int correction;               // the kernel gradient as it is, or corrected (Bonet-Lok)
 
   // per-type material: reference density, bulk and shear modulus
   double *rho0, *bulk, *shear;
@@ -104,6 +112,13 @@ class PairTriboSPH : public Pair, public TriboSPH::HubClient {
   double **sret;     // per atom, with plasticity: the deviatoric stress returned to yield (6)
   // the mixed pass's records instead of prep and aprep: single precision, with v and T split
   float **prepf, **aprepf;
+  // with correction gradient: the moment matrix M (6, summed over the pairs), its inverse
+  // (6, or the identity where M is ill-conditioned; communicated to the ghosts) and the
+  // corrected stress term A M^-1 of each atom (9), in double or, mixed, in single precision
+  double **cmom, **cinv, **acor;
+  float **acorf;
+  bigint nuncorrected;    // owned atoms that fell back to the uncorrected kernel this pass
+  int comm_what;          // what the pair's communication carries: the sums, M, or M^-1
 
   int heat_on;    // conduction active in this pass
 
@@ -129,9 +144,11 @@ class PairTriboSPH : public Pair, public TriboSPH::HubClient {
   void read_model(FILE *, int type);
   std::string model_words(int type) const;
   void start_pass();
+  void correct_kernel();
   void finish_rates();
   void eval_range(int, int, const Accum &);
-  template <class R, int EVFLAG, int STRESS, int HEAT, int NEWTON, int ASTRESS, int MECH, int DISS>
+  template <class R, int EVFLAG, int STRESS, int HEAT, int NEWTON, int ASTRESS, int MECH, int DISS,
+            int CORR>
   void eval(int, int, const Accum &);
   void check_mixed_range(const std::vector<double> &mmax);
   void store_single(int i, const double *pi, const double *ar);
