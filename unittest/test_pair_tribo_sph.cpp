@@ -97,7 +97,7 @@ std::vector<Rates> brute_force(const std::vector<Particle> &p, const std::map<in
         -2.0 * q / (std::pow(M_PI, 1.5) * std::pow(hij, 4)) * (3.5 - q * q) * std::exp(-q * q);
     return Vector3d(dwdr * rij / r);
   };
-  if (o.correct && o.mech)
+  if (o.correct)
     for (size_t i = 0; i < n; i++) {
       Matrix3d m = Matrix3d::Zero();
       for (size_t j = 0; j < n; j++) {
@@ -149,7 +149,9 @@ std::vector<Rates> brute_force(const std::vector<Particle> &p, const std::map<in
         l += (p[j].mass / p[j].rho) * vjig;
       }
       if (o.heat) {
-        const double ki = iron_kappa(p[i].temp), kj = iron_kappa(p[j].temp);
+        // corrected: each atom's kappa renormalised by min(1, tr(M^-1)/3)
+        const double ki = iron_kappa(p[i].temp) * std::min(1.0, minv[i].trace() / 3.0),
+                     kj = iron_kappa(p[j].temp) * std::min(1.0, minv[j].trace() / 3.0);
         dedt += p[j].mass / (p[i].rho * p[j].rho) * (4.0 * ki * kj / (ki + kj)) *
             (p[i].temp - p[j].temp) * rij.dot(gradw) / (r * r + EPS * hij * hij);
       }
@@ -315,7 +317,8 @@ INSTANTIATE_TEST_SUITE_P(
                       Options{true, false, true, true, 0.0, true, false, true},
                       Options{false, true, true, true, 0.3, true, false, true},
                       Options{true, false, false, false, 0.0, true, false, true},
-                      Options{false, false, true, false, 0.0, true, true, true}),
+                      Options{false, false, true, false, 0.0, true, true, true},
+                      Options{true, false, false, true, 0.0, false, false, true}),
     [](const ::testing::TestParamInfo<Options> &info) {
       const Options &o = info.param;
       return std::string(o.newton ? "NewtonOn" : "NewtonOff") + (o.adaptive ? "Adaptive" : "Fixed") +

@@ -657,7 +657,8 @@ template <int THERMAL, int PLASTIC> void PairTriboSPH::prepare_atoms(int nall)
   const double dt = update->dt;
   // the mixed pass: the record is built in double here, then stored in single precision
   const bool mixed = precision == PRECISION_MIXED;
-  const bool corr = corrected();
+  const bool corr = corrected() && mech_flag;
+  const bool corr_heat = corrected() && heat_on;
   double local[NPREP] = {}, alocal[NAPREP] = {};
 
   for (int i = 0; i < nall; i++) {
@@ -705,7 +706,7 @@ template <int THERMAL, int PLASTIC> void PairTriboSPH::prepare_atoms(int nall)
     }
     if (heat_on) {
       pi[PT] = temp[i];
-      pi[PK] = kappa[i];
+      pi[PK] = corr_heat ? kappa[i] * conduction_renormalisation(cinv[i]) : kappa[i];
     }
     if (corr) {
       double ac[9];
@@ -875,7 +876,7 @@ void PairTriboSPH::finish_rates()
 {
   if (force->newton_pair) comm->reverse_comm(this);
 
-  if (corrected()) {
+  if (corrected() && mech_flag) {
     // L M^-1, exact for a linear velocity field; d rho/dt = -rho tr(L) from it
     const double *rho = fix_sph->density();
     for (int i = 0; i < atom->nlocal; i++) {

@@ -57,7 +57,7 @@ class PairTriboSPH : public Pair, public TriboSPH::HubClient {
   static constexpr int SUM_WIDTH[NSUMS] = {1, 1, 9, 1};
   bool sum_on(int s) const
   {
-    return (s != SUM_L || stress_flag || corrected()) &&
+    return (s != SUM_L || stress_flag || (corrected() && mech_flag)) &&
         (s != SUM_DQ || heat_rule == HEAT_DISSIPATED);
   }
   int sum_values() const;                 // values per atom of the sums that are on
@@ -68,8 +68,9 @@ class PairTriboSPH : public Pair, public TriboSPH::HubClient {
   enum { PRECISION_DOUBLE, PRECISION_MIXED };
   enum { TRUNCATION_CUT, TRUNCATION_SHIFTED };
   enum { CORRECTION_NONE, CORRECTION_GRADIENT };
-  // the kernel gradient corrected in this pass (correction gradient, with mechanics)
-  bool corrected() const { return correction == CORRECTION_GRADIENT && mech_flag; }
+  // the kernel gradient corrected in this pass (correction gradient): the mechanics and the
+  // conduction
+  bool corrected() const { return correction == CORRECTION_GRADIENT; }
 
  protected:
   // pair-style settings

@@ -89,6 +89,21 @@ inline void symmetric_times_symmetric(const double *a, const double *s, double *
   times_symmetric(a9, s, out);
 }
 
+// the factor on an atom's conductivity with the correction: min(1, tr(M^-1)/3).  It removes
+// the kernel's second-moment error where the support is full or over-full (the lattice factor
+// of the bulk, M = 1.027 I on a simple cubic lattice with h = 1.2 a; 1.06-1.10 one and two
+// layers below a free face), so that the conservative pair form, which shares the factor
+// between the two atoms through their mean conductivity, conducts at the bulk's rate.  It
+// never raises the conductivity where the support is cut by a free surface (tr(M^-1)/3 = 1.42
+// on a face): there the pair form already imposes the zero flux of the missing half, and
+// the full renormalisation drained the heat of a flux into a face 3-5 % too fast
+// (doc/results.md, "conduction at a free surface")
+inline double conduction_renormalisation(const double *minv)
+{
+  const double f = (minv[0] + minv[1] + minv[2]) / 3.0;
+  return f < 1.0 ? f : 1.0;
+}
+
 }    // namespace TriboSPH
 }    // namespace LAMMPS_NS
 
