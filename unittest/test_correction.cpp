@@ -1,6 +1,7 @@
-// pair tribo/sph correction gradient (Bonet and Lok 1999): the corrected velocity gradient is
-// exact for a linear velocity field at every particle of a free cube, faces, edges and corners
-// included (the uncorrected one is shown beside it); the density rate is -rho tr G; clouds on
+// pair tribo/sph correction gradient and full (Bonet and Lok 1999): the corrected velocity
+// gradient is exact for a linear velocity field at every particle of a free cube, faces, edges
+// and corners included (the uncorrected one is shown beside it); the density rate is
+// -rho tr G; clouds on
 // which the moment matrix is singular (a plane, a line, an isolated or a separating particle)
 // fall back to the uncorrected kernel without a NaN and are counted; linear momentum is
 // conserved to round-off and the angular momentum drift of a spinning body is measured.  Run
@@ -73,18 +74,20 @@ class Correction : public LammpsTest {
 TEST_F(Correction, LinearVelocityFieldIsExactEverywhere)
 {
   double lcorr, rcorr, lnone, rnone;
-  cube(6, "gradient");
-  linear_field_error(lcorr, rcorr);
-  EXPECT_EQ(fallbacks(), 0.0);    // every particle of the cube, corners too, is corrected
-  close();
-  open();
+  for (const char *form : {"full", "gradient"}) {
+    cube(6, form);
+    linear_field_error(lcorr, rcorr);
+    EXPECT_EQ(fallbacks(), 0.0);    // every particle of the cube, corners too, is corrected
+    EXPECT_LT(lcorr, 1e-12) << form;
+    EXPECT_LT(rcorr, 1e-12) << form;
+    close();
+    open();
+  }
   cube(6, "none");
   linear_field_error(lnone, rnone);
   std::cout << fmt::format("[ complete ] 6^3 free cube, largest error of L / max |G|: "
                            "corrected {:.2e}, uncorrected {:.2e}; of d rho/dt: {:.2e}, {:.2e}\n",
                            lcorr, lnone, rcorr, rnone);
-  EXPECT_LT(lcorr, 1e-12);
-  EXPECT_LT(rcorr, 1e-12);
   // the uncorrected gradient misses the missing half of a free face's kernel support
   EXPECT_GT(lnone, 0.1);
   EXPECT_GT(rnone, 0.1);
@@ -126,7 +129,7 @@ class Degenerate : public Correction {
           "comm_modify vel yes", "lattice sc 0.855", "region box block -3 27 -3 27 -3 27",
           "create_box 1 box"});
     cmds(atoms);
-    cmds({"mass 1 4.9128", "pair_style tribo/sph correction gradient",
+    cmds({"mass 1 4.9128", "pair_style tribo/sph correction full",
           "pair_coeff 1 1 7.86 1.075e8 5.25e7", "fix sph all tribo/sph", "timestep 1e-5",
           "velocity all create 1e-4 4711 loop geom", "variable s atom 1e5*sin(x+2*y)",
           "set group all d2_tribo_s[1] v_s d2_tribo_s[4] v_s"});
@@ -204,11 +207,11 @@ TEST_F(Degenerate, SingularMomentMatrixGivesTheIdentity)
 
 /* ----------------------------------------------------------------------
    conservation on a spinning, stressed free cube: the forces are pairwise antisymmetric, so
-   linear momentum stays at round-off in both forms.  Neither stress term is along the pair,
-   so angular momentum is not conserved exactly.  Measured (24 Dec 2026, 6^3 cube at 20 rad/us,
-   no viscosity, 2000 steps): corrected 1.2e-4; uncorrected 1.7, the spin reverses, since the
-   uncorrected gradient of a rigid rotation has a spurious strain rate at the faces (M W - W M)
-   whose stress brakes it
+   linear momentum stays at round-off in every form.  No stress term is along the pair, so
+   angular momentum is not conserved exactly.  Measured (24 Dec 2026, 6^3 cube at 20 rad/us,
+   no viscosity, 2000 steps): full 1.2e-4, gradient 9.3e-4; none 1.7, the spin reverses,
+   since the uncorrected gradient of a rigid rotation has a spurious strain rate at the faces
+   (M W - W M) whose stress brakes it
 ------------------------------------------------------------------------- */
 
 class Conservation : public Correction {
@@ -237,16 +240,22 @@ class Conservation : public Correction {
 
 TEST_F(Conservation, LinearMomentumExactAngularMomentumMeasured)
 {
-  double dpc, dlc, dpn, dln;
-  spin("gradient", dpc, dlc);
+  double dpf, dlf, dpg, dlg, dpn, dln;
+  spin("full", dpf, dlf);
+  close();
+  open();
+  spin("gradient", dpg, dlg);
   close();
   open();
   spin("none", dpn, dln);
   std::cout << fmt::format("[ conserve ] spinning cube, 2000 steps: linear momentum {:.2e} "
-                           "(corrected), {:.2e} (uncorrected); angular momentum {:.2e}, {:.2e}\n",
-                           dpc, dpn, dlc, dln);
-  EXPECT_LT(dpc, 1e-12);
+                           "(full), {:.2e} (gradient), {:.2e} (none); angular momentum {:.2e}, "
+                           "{:.2e}, {:.2e}\n",
+                           dpf, dpg, dpn, dlf, dlg, dln);
+  EXPECT_LT(dpf, 1e-12);
+  EXPECT_LT(dpg, 1e-12);
   EXPECT_LT(dpn, 1e-12);
-  EXPECT_LT(dlc, 1e-3);
-  EXPECT_GT(dln, 100.0 * dlc);
+  EXPECT_LT(dlf, 1e-3);
+  EXPECT_LT(dlg, 1e-3);
+  EXPECT_GT(dln, 100.0 * std::max(dlf, dlg));
 }

@@ -54,7 +54,7 @@ struct Options {
   double astress;    // Monaghan's artificial stress factor (0: off)
   bool mech = true;  // off: conduction alone (pair_style tribo/sph mechanics no)
   bool mixed = false;  // the pair terms in single precision (pair_style tribo/sph precision mixed)
-  bool correct = false;    // the corrected kernel gradient (pair_style tribo/sph correction gradient)
+  int correct = 0;    // pair_style tribo/sph correction: 0 none, 1 gradient, 2 full
 };
 
 const double ETA = 1.2, KCUT = 3.0, VA = 0.1, VB = 0.1, EPS = 0.01;
@@ -86,9 +86,10 @@ std::vector<Rates> brute_force(const std::vector<Particle> &p, const std::map<in
         rart[i] -= o.astress * es.eigenvalues()(k) * es.eigenvectors().col(k) *
             es.eigenvectors().col(k).transpose();
   }
-  // correction gradient: M_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij, inverted where its
-  // smallest eigenvalue is 0.1 or more (else the identity); the stress meets its own atom's
-  // inverse, the viscosity and the artificial stress are not corrected
+  // correction gradient and full: M_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij, inverted where
+  // its smallest eigenvalue is 0.1 or more (else the identity), corrects the velocity gradient,
+  // the density rate and the conductivity; full: also the stress term, where each atom's
+  // stress meets its own inverse (the viscosity and the artificial stress are not corrected)
   std::vector<Matrix3d> minv(n, Matrix3d::Identity());
   const auto grad_w = [&](size_t i, size_t j, double hij) {
     const Vector3d rij = p[i].x - p[j].x;
@@ -132,8 +133,10 @@ std::vector<Rates> brute_force(const std::vector<Particle> &p, const std::map<in
         const double phi = hij * vij.dot(rij) / (r * r + EPS * hij * hij);
         pi_ij = (-VA * 0.5 * (c[i] + c[j]) * phi + VB * phi * phi) / (0.5 * (p[i].rho + p[j].rho));
       }
-      Matrix3d t = sigma[i] / (p[i].rho * p[i].rho) * minv[i] +
-          sigma[j] / (p[j].rho * p[j].rho) * minv[j] - pi_ij * Matrix3d::Identity();
+      const bool full = o.correct == 2;
+      Matrix3d t = sigma[i] / (p[i].rho * p[i].rho) * (full ? minv[i] : Matrix3d::Identity()) +
+          sigma[j] / (p[j].rho * p[j].rho) * (full ? minv[j] : Matrix3d::Identity()) -
+          pi_ij * Matrix3d::Identity();
       if (o.astress > 0.0) {
         const auto w = [&](double rr) {
           const double qq = rr / hij;
@@ -221,7 +224,8 @@ TEST_P(PairBruteForce, RatesMatchIndependentSum)
                   "precision {} correction {}",
                   o.adaptive ? "adaptive hmax 1.2" : "fixed", o.stress ? "elastic" : "none",
                   o.heat ? "yes" : "no", o.astress, o.mech ? "yes" : "no",
-                  o.mixed ? "mixed" : "double", o.correct ? "gradient" : "none"));
+                  o.mixed ? "mixed" : "double",
+                  o.correct == 0 ? "none" : (o.correct == 1 ? "gradient" : "full")));
   cmds({"pair_coeff 1 1 7.86 1.075e8 5.25e7", "pair_coeff 2 2 8.9 1.4e8 4.8e7", "pair_coeff 1 2",
         "fix sph all tribo/sph"});
   if (o.heat) cmd("fix heat all tribo/heat Fe.thermal");
@@ -314,17 +318,21 @@ INSTANTIATE_TEST_SUITE_P(
                       Options{true, false, true, true, 0.0, true, true},
                       Options{false, true, true, true, 0.3, true, true},
                       Options{true, false, false, true, 0.0, false, true},
-                      Options{true, false, true, true, 0.0, true, false, true},
-                      Options{false, true, true, true, 0.3, true, false, true},
-                      Options{true, false, false, false, 0.0, true, false, true},
-                      Options{false, false, true, false, 0.0, true, true, true},
-                      Options{true, false, false, true, 0.0, false, false, true}),
+                      Options{true, false, true, true, 0.0, true, false, 1},
+                      Options{false, true, true, true, 0.3, true, false, 1},
+                      Options{false, false, true, false, 0.0, true, true, 1},
+                      Options{true, false, false, true, 0.0, false, false, 1},
+                      Options{true, false, true, true, 0.0, true, false, 2},
+                      Options{false, true, true, true, 0.3, true, false, 2},
+                      Options{true, false, false, false, 0.0, true, false, 2},
+                      Options{false, false, true, false, 0.0, true, true, 2}),
     [](const ::testing::TestParamInfo<Options> &info) {
       const Options &o = info.param;
       return std::string(o.newton ? "NewtonOn" : "NewtonOff") + (o.adaptive ? "Adaptive" : "Fixed") +
           (o.stress ? "Stress" : "NoStress") + (o.heat ? "Heat" : "NoHeat") +
           (o.astress > 0.0 ? "ArtificialStress" : "") + (o.mech ? "" : "ConductionAlone") +
-          (o.mixed ? "Mixed" : "") + (o.correct ? "Corrected" : "");
+          (o.mixed ? "Mixed" : "") +
+          (o.correct == 1 ? "CorrectedGradient" : (o.correct == 2 ? "CorrectedFull" : ""));
     });
 
 // a 6 x 6 x 6 iron lattice, periodic in x and y, with smooth fields of temperature and density

@@ -244,9 +244,11 @@ void PairTriboSPH::settings(int narg, char **arg)
         correction = CORRECTION_NONE;
       else if (strcmp(arg[iarg + 1], "gradient") == 0)
         correction = CORRECTION_GRADIENT;
+      else if (strcmp(arg[iarg + 1], "full") == 0)
+        correction = CORRECTION_FULL;
       else
-        error->all(FLERR, "Pair style tribo/sph correction must be 'none' or 'gradient', got '{}'",
-                   arg[iarg + 1]);
+        error->all(FLERR, "Pair style tribo/sph correction must be 'none', 'gradient' or 'full', "
+                          "got '{}'", arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(arg[iarg], "precision") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style tribo/sph precision", error);
@@ -630,6 +632,8 @@ void PairTriboSPH::grow_scratch()
   if (corrected()) {
     if (!cmom) memory->create(cmom, nmax, 6, "tribo/sph:cmom");
     if (!cinv) memory->create(cinv, nmax, 6, "tribo/sph:cinv");
+  }
+  if (momentum_corrected()) {
     if (!mixed && !acor) memory->create(acor, nmax, 9, "tribo/sph:acor");
     if (mixed && !acorf) memory->create(acorf, nmax, 9, "tribo/sph:acorf");
   }
@@ -657,7 +661,7 @@ template <int THERMAL, int PLASTIC> void PairTriboSPH::prepare_atoms(int nall)
   const double dt = update->dt;
   // the mixed pass: the record is built in double here, then stored in single precision
   const bool mixed = precision == PRECISION_MIXED;
-  const bool corr = corrected() && mech_flag;
+  const bool corr = momentum_corrected();
   const bool corr_heat = corrected() && heat_on;
   double local[NPREP] = {}, alocal[NAPREP] = {};
 
@@ -906,7 +910,7 @@ void PairTriboSPH::finish_rates()
 
 /* ----------------------------------------------------------------------
    the switched-off physics costs nothing: one instantiation per combination (bit 7: the
-   corrected kernel gradient, 6: mixed precision, 5: heat dissipated, 4: evflag, 3: the
+   corrected stress term of correction full, 6: mixed precision, 5: heat dissipated, 4: evflag, 3: the
    velocity gradient (stress, or the correction), 2: heat, 1: newton, 0: artificial
    stress), chosen by TriboSPH::dispatch
 ------------------------------------------------------------------------- */
@@ -924,7 +928,7 @@ void PairTriboSPH::eval_range(int ifrom, int ito, const Accum &acc)
     });
     return;
   }
-  const int key = (corrected() ? 128 : 0) | (precision == PRECISION_MIXED ? 64 : 0) |
+  const int key = (momentum_corrected() ? 128 : 0) | (precision == PRECISION_MIXED ? 64 : 0) |
       (heat_rule == HEAT_DISSIPATED ? 32 : 0) | (evflag ? 16 : 0) | (sum_on(SUM_L) ? 8 : 0) |
       (heat_on ? 4 : 0) | (force->newton_pair ? 2 : 0) | (astress > 0.0 ? 1 : 0);
   TriboSPH::dispatch<256>(key, [&](auto k) {

@@ -67,10 +67,12 @@ class PairTriboSPH : public Pair, public TriboSPH::HubClient {
   enum { HEAT_TOTAL, HEAT_DISSIPATED };
   enum { PRECISION_DOUBLE, PRECISION_MIXED };
   enum { TRUNCATION_CUT, TRUNCATION_SHIFTED };
-  enum { CORRECTION_NONE, CORRECTION_GRADIENT };
-  // the kernel gradient corrected in this pass (correction gradient): the mechanics and the
-  // conduction
-  bool corrected() const { return correction == CORRECTION_GRADIENT; }
+  enum { CORRECTION_NONE, CORRECTION_GRADIENT, CORRECTION_FULL };
+  // the kernel gradient corrected in this pass (correction gradient or full): the velocity
+  // gradient, the density rate and the conduction
+  bool corrected() const { return correction != CORRECTION_NONE; }
+  // and the momentum equation's stress term too (correction full, with mechanics)
+  bool momentum_corrected() const { return correction == CORRECTION_FULL && mech_flag; }
 
  protected:
   // pair-style settings

@@ -2,9 +2,9 @@
 lammps_version: 4 Feb 2025
 date_generated: 2026-12-24
 epsilon: 1e-6
-description: pair tribo/sph correction gradient precision mixed against the references of the double pass (those of pair-tribo_sph-correction.yaml, the same scene) within 1e-6 of the largest value of each column. Do not regenerate with -g, which would write the mixed pass's own values; copy the references of pair-tribo_sph-correction.yaml instead (it passes at 1e-6 and fails at 1e-7, 24 Dec 2026)
+description: pair tribo/sph correction full precision mixed against the references of the double pass (those of pair-tribo_sph-correction-full.yaml, the same scene) within 1e-6 of the largest value of each column. Do not regenerate with -g, which would write the mixed pass's own values; copy the references of pair-tribo_sph-correction-full.yaml instead (it passes at 1e-6 and fails at 1e-7, 24 Dec 2026)
 input_file: in.cluster
-pair_style: tribo/sph correction gradient precision mixed
+pair_style: tribo/sph correction full precision mixed
 pair_coeff: |
   1 1 7.86 1.075e8 5.25e7
   2 2 8.9 1.4e8 4.8e7
