@@ -259,3 +259,61 @@ TEST_F(Conservation, LinearMomentumExactAngularMomentumMeasured)
   EXPECT_LT(dlg, 1e-3);
   EXPECT_GT(dln, 100.0 * std::max(dlf, dlg));
 }
+
+/* ----------------------------------------------------------------------
+   under hybrid/overlay with the contact and interface styles: two iron layers slid over
+   each other, the SPH solid corrected.  Nothing turns NaN, the forces of every sub-style sum
+   to zero (linear momentum), and the contact still slips and heats
+------------------------------------------------------------------------- */
+
+// the style across the faces, its coefficients, and the element of its compute pair that
+// holds its friction heat
+struct Across {
+  const char *style, *coeff, *heat;
+};
+
+class CorrectionHybrid : public Correction, public ::testing::WithParamInterface<Across> {};
+
+TEST_P(CorrectionHybrid, SlidingLayersStayFiniteAndConserveMomentum)
+{
+  const Across across = GetParam();
+  cmds({"units micro", "atom_style atomic", "atom_modify map array", "boundary p p s",
+        "comm_modify vel yes", "lattice sc 0.855", "region box block 0 4 0 4 -0.5 6.5",
+        "create_box 2 box", "region low block INF INF INF INF -0.1 2.1",
+        "region up block INF INF INF INF 2.9 5.1", "create_atoms 1 region low",
+        "create_atoms 2 region up", "mass * 5.01",
+        std::string("pair_style hybrid/overlay tribo/sph correction gradient ") + across.style,
+        "pair_coeff 1 1 tribo/sph 7.86 1.075e8 5.25e7 plastic linear 1.75e5 1e6",
+        "pair_coeff 2 2 tribo/sph 7.86 1.075e8 5.25e7 plastic linear 1.75e5 1e6",
+        across.coeff, "group up region up", "fix sph all tribo/sph",
+        "velocity up set 50 0 -5 units box",
+        "compute heat all pair " + std::string(across.style).substr(0, std::string(across.style).find(' ')),
+        "thermo_style custom step c_heat[" + std::string(across.heat) + "]", "timestep 3e-5",
+        "run 30 post no"});
+  const double bad = sum_atoms([&](int i) {
+    double n = 0.0;
+    for (int k = 0; k < 3; k++)
+      n += !std::isfinite(lmp->atom->x[i][k]) + !std::isfinite(lmp->atom->f[i][k]);
+    return n;
+  });
+  EXPECT_EQ(bad, 0.0);
+  const double fmax = max_atoms([&](int i) {
+    return std::fabs(lmp->atom->f[i][0]) + std::fabs(lmp->atom->f[i][1]) +
+        std::fabs(lmp->atom->f[i][2]);
+  });
+  ASSERT_GT(fmax, 0.0);
+  for (int k = 0; k < 3; k++)
+    EXPECT_NEAR(sum_atoms([&](int i) { return lmp->atom->f[i][k]; }), 0.0, 1e-12 * fmax * 160);
+  // the contact slips and heats; the interface's springs work on the closing faces (heat
+  // work: either sign)
+  EXPECT_NE(equal("c_heat[" + std::string(across.heat) + "]"), 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Faces, CorrectionHybrid,
+    ::testing::Values(Across{"tribo/contact", "pair_coeff 1 2 tribo/contact 0.856 0.731", "2"},
+                      Across{"tribo/interface heat work",
+                             "pair_coeff 1 2 tribo/interface 1e4 1e3 1e3 0.9", "2"}),
+    [](const ::testing::TestParamInfo<Across> &info) {
+      return std::string(info.param.style).substr(6, 8) == "contact" ? "Contact" : "Interface";
+    });

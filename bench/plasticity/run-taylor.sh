@@ -3,19 +3,21 @@
 # across the diameter), on 2 MPI ranks: the final length and foot diameter against the
 # resolution, with the cost of each (wall time and katom-step/s), and the CPU model.
 #   bench/plasticity/run-taylor.sh [nd ...]    (default: 8 12 16)
+#   CORRECTION=gradient bench/plasticity/run-taylor.sh   (pair tribo/sph correction; default none)
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 source "$here/../../build/env.sh"
 res=("$@")
 [ ${#res[@]} -eq 0 ] && res=(8 12 16)
+correction=${CORRECTION:-none}
 out=${OUT:-$here/taylor-runs}
 mkdir -p "$out"
-echo "# CPU: $(lscpu | sed -n 's/^Model name: *//p' | head -1), 2 MPI ranks, $(date +%F)"
+echo "# CPU: $(lscpu | sed -n 's/^Model name: *//p' | head -1), 2 MPI ranks, $(date +%F), correction $correction"
 echo "# nd atoms steps wall_s katom-step/s L/L0 D/D0 max_eps_p max_T"
 for nd in "${res[@]}"; do
   OMP_NUM_THREADS=1 mpirun --allow-run-as-root --oversubscribe -np 2 "$LMP" \
-    -in "$here/../../examples/plasticity/in.taylor" -var nd "$nd" -var out "$out/taylor$nd" \
-    -log "$out/log.taylor$nd" -screen none
+    -in "$here/../../examples/plasticity/in.taylor" -var nd "$nd" -var correction "$correction" \
+    -var out "$out/taylor$nd" -log "$out/log.taylor$nd" -screen none
   # the impact run's loop (the input's last run is a run 0 that prints the final thermo row)
   read -r loop steps atoms < <(awk '/^Loop time of/ && $9 > 0 {print $4, $9, $12}' "$out/log.taylor$nd" | tail -1)
   wall=$(awk '/^Total wall time/{split($4,t,":"); print t[1]*3600+t[2]*60+t[3]}' "$out/log.taylor$nd")
