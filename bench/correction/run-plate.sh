@@ -3,7 +3,7 @@
 # kernel gradient at three resolutions (4, 6, 8 particles across the thickness), 1.5 periods,
 # and 5 periods at the coarse one for the energy; two runs at a time; then the table.
 #   ./run-plate.sh                      # writes plate_<form>_<nh>_<periods>.dat here
-#   FORMS="gradient" NHS="4" ./run-plate.sh
+#   FORMS="gradient" NHS="4" TLSPH=no ./run-plate.sh
 set -euo pipefail
 cd "$(dirname "$0")"
 [ -f ../../build/env.sh ] && source ../../build/env.sh
@@ -27,3 +27,11 @@ for j in "${jobs_list[@]}"; do
 done
 wait
 /usr/bin/python3 ../../examples/correction/plate_period.py plate_*.dat
+# smd/tlsph on the same plate (in 2-d plane strain; it reports no potential energy, so its
+# energy drift is not measured); TLSPH=no leaves it out
+[ "${TLSPH:-yes}" = yes ] || exit 0
+for nh in $NHS; do
+  $LMP -in in.plate-tlsph -var nh "$nh" -var periods 1.5 -var out "plate_tlsph_$nh.dat" \
+       -log "log.plate_tlsph_$nh" -screen none
+done
+/usr/bin/python3 ../../examples/correction/plate_period.py plate_tlsph_*.dat

@@ -96,8 +96,8 @@ inline void symmetric_times_symmetric(const double *a, const double *s, double *
 // between the two atoms through their mean conductivity, conducts at the bulk's rate.  It
 // never raises the conductivity where the support is cut by a free surface (tr(M^-1)/3 = 1.42
 // on a face): there the pair form already imposes the zero flux of the missing half, and
-// the full renormalisation drained the heat of a flux into a face 3-5 % too fast
-// (doc/results.md, "conduction at a free surface")
+// the full renormalisation drained the heat of a flux into a face 1-5 % too fast
+// (doc/results.md, "The corrected kernel gradient")
 inline double conduction_renormalisation(const double *minv)
 {
   const double f = (minv[0] + minv[1] + minv[2]) / 3.0;
