@@ -828,7 +828,7 @@ void PairTriboSPH::correct_kernel()
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
   const int newton = force->newton_pair;
-  const double *const *x = atom->x;
+  const double *x = atom->x ? atom->x[0] : nullptr;
   const int *type = atom->type;
   const double *rho = fix_sph->density();
   const double *h = fix_sph->smoothing_length();
@@ -837,23 +837,48 @@ void PairTriboSPH::correct_kernel()
   const int nzero = newton ? nall : nlocal;
   for (int i = 0; i < nzero; i++)
     for (int k = 0; k < 6; k++) cmom[i][k] = 0.0;
+  std::vector<double> vol(nall);
+  for (int i = 0; i < nall; i++) vol[i] = matflag[type[i]] ? atom_mass(atom, i) / rho[i] : 0.0;
 
+  // the pass's compaction, the kernel on SIMD lanes, what j gets in a scalar sweep
+  int cap = 1;
+  for (int ii = 0; ii < list->inum; ii++) cap = MAX(cap, list->numneigh[list->ilist[ii]]);
+  std::vector<int> js(cap);
+  std::vector<double> cols(6 * (size_t) cap);
+  double *cdx = cols.data(), *cdy = cdx + cap, *cdz = cdy + cap, *crsq = cdz + cap,
+         *ch = crsq + cap, *cw = ch + cap;
+  const Compacted<double> out = {js.data(), cdx, cdy, cdz, crsq, ch};
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
-    const int *jlist = list->firstneigh[i];
-    const double voli = atom_mass(atom, i) / rho[i];
-    double mi[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-      const double rsq = dx * dx + dy * dy + dz * dz;
-      const double hij = 0.5 * (h[i] + h[j]);
-      if (rsq >= kcutsq * hij * hij) continue;
-      const double fk = kernel_f_inv(rsq, 1.0 / hij, shift);
-      moment_add(mi, -fk * atom_mass(atom, j) / rho[j], dx, dy, dz);
-      if (newton || j < nlocal) moment_add(cmom[j], -fk * voli, dx, dy, dz);
+    const int n = compact_neighbours(list->firstneigh[i], list->numneigh[i], NEIGHMASK, x, h, 1,
+                                     x[3 * i], x[3 * i + 1], x[3 * i + 2], h[i], kcutsq, out);
+    const double voli = vol[i];
+    const int *const jv = js.data();
+    double m0 = 0.0, m1 = 0.0, m2 = 0.0, m3 = 0.0, m4 = 0.0, m5 = 0.0;
+#pragma omp simd if(simd : TRIBO_SPH_SIMD) reduction(+ : m0, m1, m2, m3, m4, m5)
+    for (int k = 0; k < n; k++) {
+      const double fk = kernel_f_inv(crsq[k], 1.0 / ch[k], shift);
+      const double w = -fk * vol[jv[k]];
+      const double dx = cdx[k], dy = cdy[k], dz = cdz[k];
+      m0 += w * dx * dx;
+      m1 += w * dy * dy;
+      m2 += w * dz * dz;
+      m3 += w * dx * dy;
+      m4 += w * dx * dz;
+      m5 += w * dy * dz;
+      cw[k] = -fk * voli;
     }
-    for (int k = 0; k < 6; k++) cmom[i][k] += mi[k];
+    for (int k = 0; k < n; k++) {
+      const int j = jv[k];
+      if (newton || j < nlocal) moment_add(cmom[j], cw[k], cdx[k], cdy[k], cdz[k]);
+    }
+    double *mi = cmom[i];
+    mi[0] += m0;
+    mi[1] += m1;
+    mi[2] += m2;
+    mi[3] += m3;
+    mi[4] += m4;
+    mi[5] += m5;
   }
   if (newton) {
     comm_what = COMM_MOMENT;
