@@ -10,7 +10,7 @@ cd "$(dirname "$0")"
 LMP=${LMP:?set LMP to a LAMMPS binary}
 FORMS=${FORMS:-"none gradient full"}
 NHS=${NHS:-"4 6 8"}
-EXTRA=${EXTRA:-"-var visc 0.1 -var astress 0.3"}
+EXTRA=${EXTRA:-""}    # in.plate's defaults: visc 0.1, astress 0.3
 export OMP_NUM_THREADS=1
 echo "# CPU: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2-)"
 jobs_list=()

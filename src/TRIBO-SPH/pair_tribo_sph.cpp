@@ -818,9 +818,10 @@ void PairTriboSPH::start_pass()
 }
 
 /* ----------------------------------------------------------------------
-   correction gradient, before the pass: the moment matrix M_i of every owned atom over the
-   pairs of the list (a sweep of its own: the pass needs M^-1 of both atoms of a pair), its
-   inverse or the identity where M is ill-conditioned, and that inverse on the ghosts
+   correction gradient or full, before the pass: the moment matrix M_i of every owned atom
+   over the pairs of the list (a sweep of its own: the pass needs M^-1 of both atoms of a
+   pair), its inverse or the identity where M is ill-conditioned, and that inverse on the
+   ghosts
 ------------------------------------------------------------------------- */
 
 void PairTriboSPH::correct_kernel()
