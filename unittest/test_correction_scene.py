@@ -19,10 +19,11 @@ import numpy as np
 
 from scene_run import Checks
 
+from tribo_sph import surface_conduction as sc
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 EXAMPLES = os.path.join(HERE, "..", "examples")
-sys.path.insert(0, os.path.join(EXAMPLES, "correction"))
-import surface_conduction as sc  # noqa: E402
+SCRIPT = os.path.join(EXAMPLES, "correction", "in.surface-conduction")
 
 lmp, plugindir, potentials = sys.argv[1:4]
 os.environ.update(LAMMPS_PLUGIN_PATH=plugindir, LAMMPS_POTENTIALS=potentials)
@@ -32,7 +33,7 @@ with tempfile.TemporaryDirectory() as tmp:
     for case in ("insulated", "flux"):
         got = {}
         for corr, nprocs in (("none", 1), ("gradient", 2)):
-            got[corr] = sc.ratios(*sc.run(lmp, case, corr, tmp, nprocs))
+            got[corr] = sc.ratios(*sc.run(lmp, SCRIPT, case, corr, tmp, nprocs))
         g4, g8 = got["gradient"][2], got["gradient"][3]
         check(f"{case}: with the correction the rise at l = 4 a and 8 a is within 2 %",
               abs(g4 - 1) < 0.02 and abs(g8 - 1) < 0.02, f"{g4:.4f}, {g8:.4f}")
