@@ -111,6 +111,9 @@ TEST_F(BadInput, FixTriboSPHMissingTwiceOrBad)
   EXPECT_LMP_ERROR(cmd("fix sph all tribo/sph nonsense"), "Unknown fix tribo/sph keyword 'nonsense'");
   EXPECT_LMP_ERROR(cmd("fix sph all tribo/sph adapt maybe"), "Expected boolean");
   EXPECT_LMP_ERROR(cmd("fix sph all tribo/sph adapt"), "fix tribo/sph adapt");
+  EXPECT_LMP_ERROR(cmd("fix sph all tribo/sph predictor rk4"),
+                   "Fix tribo/sph predictor must be 'ab2' or 'euler', got 'rk4'");
+  EXPECT_LMP_ERROR(cmd("fix sph all tribo/sph predictor"), "fix tribo/sph predictor");
   cmd("fix sph all tribo/sph");
   EXPECT_LMP_ERROR(cmd("fix sph2 all tribo/sph"), "may be defined only once \\(fix sph exists\\)");
 }

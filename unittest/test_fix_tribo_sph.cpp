@@ -258,3 +258,41 @@ TEST_F(SolidTest, AdaptiveTimeStepFromCFL)
   EXPECT_NEAR(lmp->update->dt, dtcfl, 0.05 * dtcfl);
   EXPECT_LT(drift, 1e-2);
 }
+
+// the predictor: a free elastic cube with random velocities and no viscosity at the CFL
+// estimate.  With Euler's predictor for rho and S the velocity-stress oscillator grows by
+// (omega dt)^4 / 4 per step (linear stability analysis of the scheme), so the energy error
+// grows exponentially (measured: 1.2 of the energy after 4000 steps, 59 after 8000); with
+// Adams-Bashforth's it is damped, and what remains is the scheme's secular O(dt^2) error
+// (0.15 and 0.23; 0.008 at a quarter of the step)
+TEST_F(SolidTest, UndampedSolidStaysBoundedAtTheCflStep)
+{
+  auto drift_at = [&](const std::string &predictor) {
+    auto c = block(6, 6, 6, "f f f", "viscosity 0 0");
+    c.back() = "fix sph all tribo/sph predictor " + predictor;
+    cmds(c);
+    cmds({"velocity all create 20.0 777 dist gaussian mom yes rot yes units box",
+          "timestep 1e-5", "run 0 post no"});
+    auto *fix = lmp->modify->get_fix_by_id("sph");
+    cmds({fmt::format("timestep {:.17g}", fix->compute_vector(1)), "run 0 post no"});
+    const double e0 = kinetic() + internal();
+    std::vector<double> dev;
+    for (int chunk = 0; chunk < 2; chunk++) {
+      cmd("run 4000 pre no post no");
+      dev.push_back(std::fabs(kinetic() + internal() - e0) / e0);
+    }
+    return dev;
+  };
+  const auto ab2 = drift_at("ab2");
+  close();
+  open();
+  const auto euler = drift_at("euler");
+  if (lmp->comm->me == 0)
+    std::printf("[ measured ] energy error after 4000 and 8000 steps at the CFL step: ab2 %.3g %.3g, "
+                "euler %.3g %.3g\n", ab2[0], ab2[1], euler[0], euler[1]);
+  // bounded: no exponential growth between the two halves, and within the secular error
+  EXPECT_LT(ab2[1], 2.0 * ab2[0]);
+  EXPECT_LT(ab2[1], 0.5);
+  // the test can fail: Euler's predictor grows exponentially on the same cube
+  EXPECT_GT(euler[1], 10.0 * euler[0]);
+}

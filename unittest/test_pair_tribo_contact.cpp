@@ -242,6 +242,41 @@ TEST_F(PairContact, StiffnessesFromTheMaterial)
   EXPECT_EQ(kn[2][1], kn[1][2]);
 }
 
+// fix tribo/sph's time-step estimate sees the contact's springs: for two touching iron atoms
+// (n = 1 pair each, mass 1) with kn 1e12 the estimate is (0.5/0.15) C / omega, omega =
+// sqrt(2 n kmax / m), far below the solid's acoustic limit (about 1.5e-5 us); with the
+// material's kn = E A / d (4.8e7 here) the acoustic limit is the smaller and stays; the same
+// for the springs of pair tribo/interface
+TEST_F(PairContact, TimeStepEstimateSeesTheSprings)
+{
+  auto estimate = [&](const std::string &pair_style, const std::string &coeff) {
+    cmds({"units micro", "atom_style atomic", "atom_modify map array", "boundary f f f",
+          "region b block -5 5 -5 5 -5 5", "create_box 2 b", "create_atoms 1 single 0 0 0",
+          "create_atoms 2 single 0 0 0.9", "mass * 1", "comm_modify vel yes",
+          "pair_style hybrid/overlay tribo/sph " + pair_style,
+          "pair_coeff 1 1 tribo/sph 7.87 1.662e8 8.147e7",
+          "pair_coeff 2 2 tribo/sph 7.87 1.662e8 8.147e7", "pair_coeff 1 2 " + coeff,
+          "fix hub all tribo/sph", "timestep 1e-8", "run 0 post no"});
+    const double dt = lmp->modify->get_fix_by_id("hub")->compute_vector(1);
+    close();
+    open();
+    return dt;
+  };
+  const double stiff = estimate("tribo/contact", "tribo/contact 1.0 0.25 kn 1e12 kt 1e11 tau 1e5");
+  const double expect = (0.5 / 0.15) * 0.15 / std::sqrt(2.0 * 1.0 * 1e12 / 1.0);
+  EXPECT_NEAR(stiff, expect, 1e-12 * expect);
+  const double soft = estimate("tribo/contact", "tribo/contact 1.0 0.25 tau 1e5");
+  const double acoustic = estimate("tribo/contact", "tribo/contact 0.5 0.25 tau 1e5");
+  EXPECT_GT(soft, 10.0 * stiff);
+  EXPECT_EQ(soft, acoustic) << "apart (d 0.5 < 0.9), the contact cannot limit the step";
+  // tribo/interface: its stiffest spring k_z = 1e12 within r0 = 1.0
+  const double springs = estimate("tribo/interface", "tribo/interface 1e10 1e11 1e12 1.0");
+  EXPECT_NEAR(springs, expect, 1e-12 * expect);
+  if (lmp->comm->me == 0)
+    std::printf("[ measured ] estimate with kn 1e12: %.6g (expected %.6g), with the material's "
+                "kn: %.6g, springs: %.6g\n", stiff, expect, soft, springs);
+}
+
 // the mover slides over the held atom: the tangential force follows the tangential
 // displacement accumulated by hand from the positions (2-D: the stick displacement lies on
 // the tangent of the x-z plane, its length the sum of the steps' tangential parts) up to

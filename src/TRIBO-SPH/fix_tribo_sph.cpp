@@ -4,9 +4,12 @@
 
    The hub of the TRIBO-SPH styles and the time integration of the SPH solid: x, v, density
    rho, specific internal energy u and deviatoric stress S, to second order.  Positions follow
-   velocity Verlet; v, rho, u and S are predicted with the rates of the last step and
-   corrected with the trapezoidal rule, so rates that depend on v (viscosity, velocity
-   gradient) are evaluated at a state that is itself second-order accurate.
+   velocity Verlet; v and u are predicted with the rates of the last step (Euler), rho and S
+   with those of the last two (Adams-Bashforth), and all are corrected with the trapezoidal
+   rule.  With Euler for rho and S too, the undamped elastic waves of a solid grow by about
+   (omega dt)^4 / 4 per step at any time step (the velocity and the stress are integrated
+   by an explicit Runge-Kutta-like pair, which has no stable interval on the imaginary axis);
+   the Adams-Bashforth predictor damps them slightly instead, for omega dt up to about 0.6.
 ------------------------------------------------------------------------- */
 
 #include "fix_tribo_sph.h"
@@ -38,6 +41,13 @@ static constexpr char RATE_PROPS[] = "d_tribo_drho_prev d_tribo_de_prev d2_tribo
 // the plastic state in a property of its own, made only for scenes with a plastic type, so
 // that the data and restart files of the others keep their layout
 static constexpr char PLASTIC_PROPS[] = "d_tribo_epsp d_tribo_epsp_rate ghost no";
+// the rates of rho and S of the step before the last, for the Adams-Bashforth predictor (in a
+// property of its own, so that restart files written before it keep their layout)
+static constexpr char HISTORY_PROPS[] = "d_tribo_drho_prev2 d2_tribo_ds_prev2 6 ghost no "
+                                        "writedata no";
+enum { PREDICT_AB2 = 0, PREDICT_EULER = 1 };
+// the time-step limit of a spring of frequency omega: SPRING_COURANT courant / omega
+static constexpr double SPRING_COURANT = 0.5 / 0.15;
 enum { COMM_STRESS = 1, COMM_HEAT = 2, COMM_TEMP = 4, COMM_PLASTIC = 8 };
 // restart layout: the first value is the rate flag, plus this marker where the plastic
 // totals follow (files before them hold the flag alone)
@@ -46,12 +56,16 @@ static constexpr double RESTART_PLASTIC = 10.0;
 static constexpr double RESTART_DISSIPATED = 20.0;
 // and from here on the energy that reached atoms outside the group and the thermoelastic heat
 static constexpr double RESTART_OUTSIDE = 30.0;
+// and from here on whether the predictor's history holds, and its step
+static constexpr double RESTART_HISTORY = 40.0;
 
 /* ---------------------------------------------------------------------- */
 
 FixTriboSPH::FixTriboSPH(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), dtv(0.0), courant(0.15), adapt(0), move(1), evolve(1), irho(-1),
-    ie(-1), is(-1), idrho0(-1), ide0(-1), ids0(-1), if0(-1), iep(-1), iepr(-1), plastic_work(0.0),
+    Fix(lmp, narg, arg), dtv(0.0), courant(0.15), adapt(0), move(1), evolve(1),
+    predictor(PREDICT_AB2), irho(-1), ie(-1), is(-1), idrho0(-1), ide0(-1), ids0(-1), if0(-1),
+    iep(-1), iepr(-1), idrho1(-1), ids1(-1), have_history(false), dt_history(0.0),
+    plastic_work(0.0),
     cold_work(0.0), mat_owner(nullptr), heat(nullptr), heat_owner(nullptr), nmax(0),
     drho(nullptr), dedt(nullptr), dsdt(nullptr), qext(nullptr), kappa(nullptr), hlen(nullptr),
     dqdt(nullptr), kelvin(nullptr), comm_mode(0), nuncorrected(0)
@@ -80,6 +94,16 @@ FixTriboSPH::FixTriboSPH(LAMMPS *lmp, int narg, char **arg) :
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix tribo/sph state", error);
       evolve = utils::logical(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "predictor") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix tribo/sph predictor", error);
+      if (strcmp(arg[iarg + 1], "ab2") == 0)
+        predictor = PREDICT_AB2;
+      else if (strcmp(arg[iarg + 1], "euler") == 0)
+        predictor = PREDICT_EULER;
+      else
+        error->all(FLERR, "Fix tribo/sph predictor must be 'ab2' or 'euler', got '{}'",
+                   arg[iarg + 1]);
+      iarg += 2;
     } else
       error->all(FLERR, "Unknown fix tribo/sph keyword '{}'", arg[iarg]);
   }
@@ -95,6 +119,7 @@ FixTriboSPH::FixTriboSPH(LAMMPS *lmp, int narg, char **arg) :
   propid = std::string(id) + "_STATE";
   rateid = std::string(id) + "_RATES";
   plasticid = std::string(id) + "_PLASTIC";
+  histid = std::string(id) + "_HISTORY";
 }
 
 /* ---------------------------------------------------------------------- */
@@ -124,6 +149,7 @@ void FixTriboSPH::post_constructor()
 {
   props.ensure(lmp, "Fix tribo/sph", propid, {STATE_PROPS});
   props.ensure(lmp, "Fix tribo/sph", rateid, {RATE_PROPS});
+  props.ensure(lmp, "Fix tribo/sph", histid, {HISTORY_PROPS});
   // a pair tribo/sph defined before this fix (or read from a restart file) with a plastic type
   int dim;
   Pair *pair = force->pair_match("^tribo/sph", 0, 0);
@@ -151,6 +177,8 @@ void FixTriboSPH::find_state()
   ide0 = TriboSPH::custom_index(lmp, "tribo_de_prev", 0);
   ids0 = TriboSPH::custom_index(lmp, "tribo_ds_prev", 6);
   if0 = TriboSPH::custom_index(lmp, "tribo_f_prev", 3);
+  idrho1 = TriboSPH::custom_index(lmp, "tribo_drho_prev2", 0);
+  ids1 = TriboSPH::custom_index(lmp, "tribo_ds_prev2", 6);
   const bool plastic_state = modify->get_fix_by_id(plasticid) != nullptr;
   iep = plastic_state ? TriboSPH::custom_index(lmp, "tribo_epsp", 0) : -1;
   iepr = plastic_state ? TriboSPH::custom_index(lmp, "tribo_epsp_rate", 0) : -1;
@@ -527,7 +555,7 @@ void FixTriboSPH::setup(int /*vflag*/)
                      update->dt, dtcfl);
   }
   // (the state was checked in setup_pre_force, for every atom the pairs read)
-  rates.setup([this] { store_rates(); });
+  rates.setup([this] { store_rates(false); });
   count_dissipated(true);
   count_outside(true);
 }
@@ -581,7 +609,7 @@ void FixTriboSPH::count_outside(bool setup)
 
 void FixTriboSPH::initial_integrate(int /*vflag*/)
 {
-  rates.first_step([this] { store_rates(); });
+  rates.first_step([this] { store_rates(false); });
   double **x = atom->x;
   double **v = atom->v;
   const int *mask = atom->mask;
@@ -592,8 +620,14 @@ void FixTriboSPH::initial_integrate(int /*vflag*/)
   const double *de0 = atom->dvector[ide0];
   double **ds0 = atom->darray[ids0];
   double **f0 = atom->darray[if0];
+  const double *drho1 = atom->dvector[idrho1];
+  double **ds1 = atom->darray[ids1];
   const bool stress = evolve && stress_on();
   const double halfdt2 = 0.5 * dtv * dtv;
+  // rho and S: y* = y + dt ((1 + r) y'_n - r y'_n-1), r = dt / (2 dt_n-1) (Adams-Bashforth
+  // with a variable step); r = 0 is Euler
+  const double r = extrapolation();
+  const double w0 = dtv * (1.0 + r), w1 = -dtv * r;
 
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
@@ -605,11 +639,22 @@ void FixTriboSPH::initial_integrate(int /*vflag*/)
         v[i][k] += dtv * a;
       }
     }
-    if (evolve) rho[i] += dtv * drho0[i];
+    if (evolve) rho[i] += w0 * drho0[i] + w1 * drho1[i];
     e[i] += dtv * de0[i];
     if (stress)
-      for (int k = 0; k < 6; k++) s[i][k] += dtv * ds0[i][k];
+      for (int k = 0; k < 6; k++) s[i][k] += w0 * ds0[i][k] + w1 * ds1[i][k];
   }
+}
+
+/* ----------------------------------------------------------------------
+   the predictor's weight r of the rates' change for rho and S (0: Euler, for predictor euler
+   and where the rates of the step before the last are not known: a new run's first step)
+------------------------------------------------------------------------- */
+
+double FixTriboSPH::extrapolation() const
+{
+  if (predictor != PREDICT_AB2 || !have_history) return 0.0;
+  return 0.5 * dtv / dt_history;
 }
 
 /* ----------------------------------------------------------------------
@@ -628,8 +673,13 @@ void FixTriboSPH::final_integrate()
   const double *de0 = atom->dvector[ide0];
   double **ds0 = atom->darray[ids0];
   double **f0 = atom->darray[if0];
+  const double *drho1 = atom->dvector[idrho1];
+  double **ds1 = atom->darray[ids1];
   const bool stress = evolve && stress_on();
   const double dth = 0.5 * dtv;
+  // y = y* + dt/2 (y'* - y'_n) - dt r (y'_n - y'_n-1): the trapezoidal rule, y_n + dt/2
+  // (y'_n + y'*), whatever the predictor added
+  const double dtr = dtv * extrapolation();
 
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
@@ -637,13 +687,14 @@ void FixTriboSPH::final_integrate()
       const double minv = 1.0 / atom_mass(atom, i);
       for (int k = 0; k < 3; k++) v[i][k] += dth * (f[i][k] - f0[i][k]) * minv;
     }
-    if (evolve) rho[i] += dth * (drho[i] - drho0[i]);
+    if (evolve) rho[i] += dth * (drho[i] - drho0[i]) - dtr * (drho0[i] - drho1[i]);
     e[i] += dth * (heating(i) - de0[i]);
     if (stress)
-      for (int k = 0; k < 6; k++) s[i][k] += dth * (dsdt[i][k] - ds0[i][k]);
+      for (int k = 0; k < 6; k++)
+        s[i][k] += dth * (dsdt[i][k] - ds0[i][k]) - dtr * (ds0[i][k] - ds1[i][k]);
   }
   if (stress && plastic_on()) plastic_return();
-  store_rates();
+  store_rates(true);
   count_dissipated(false);
   count_outside(false);
   check_state(false);
@@ -700,21 +751,31 @@ void FixTriboSPH::plastic_return()
 
 /* ---------------------------------------------------------------------- */
 
-void FixTriboSPH::store_rates()
+void FixTriboSPH::store_rates(bool shift)
 {
   double **f = atom->f;
   double *drho0 = atom->dvector[idrho0];
   double *de0 = atom->dvector[ide0];
   double **ds0 = atom->darray[ids0];
   double **f0 = atom->darray[if0];
+  double *drho1 = atom->dvector[idrho1];
+  double **ds1 = atom->darray[ids1];
   const bool stress = stress_on();
 
   for (int i = 0; i < atom->nlocal; i++) {
+    // the rates of rho and S become those of the step before the last
+    drho1[i] = shift ? drho0[i] : drho[i];
     for (int k = 0; k < 3; k++) f0[i][k] = f[i][k];
     drho0[i] = drho[i];
     de0[i] = heating(i);
-    for (int k = 0; k < 6; k++) ds0[i][k] = stress ? dsdt[i][k] : 0.0;
+    for (int k = 0; k < 6; k++) {
+      ds1[i][k] = shift ? ds0[i][k] : (stress ? dsdt[i][k] : 0.0);
+      ds0[i][k] = stress ? dsdt[i][k] : 0.0;
+    }
   }
+  // (a run's first rates, from its setup: no history yet)
+  have_history = shift;
+  dt_history = dtv;
 }
 
 /* ----------------------------------------------------------------------
@@ -803,6 +864,13 @@ double FixTriboSPH::cfl_estimate_local()
     const double c = sound_speed_of(type[i], rho[i]);
     dtmin = MIN(dtmin, courant * smoothing_length_of(i) / (c + vmag));
   }
+  // the springs of the contact styles: omega dt <= 0.5 at the default courant 0.15, inside
+  // the interval of about 0.6 where the scheme damps an oscillator coupled to the stress
+  // (linear stability analysis; see the doc page)
+  for (const auto *c : clients) {
+    const double w = c->spring_frequency_local();
+    if (w > 0.0) dtmin = MIN(dtmin, SPRING_COURANT * courant / w);
+  }
   return dtmin;
 }
 
@@ -883,25 +951,30 @@ double FixTriboSPH::compute_vector(int n)
 void FixTriboSPH::write_restart(FILE *fp)
 {
   if (comm->me == 0) {
-    double list[12] = {rates.flag() + RESTART_OUTSIDE, plastic_work, cold_work};
+    double list[14] = {rates.flag() + RESTART_HISTORY, plastic_work, cold_work};
     dissipated.pack(list + 3);
     outside.pack(list + 6);
     thermoelastic.pack(list + 9);
+    list[12] = have_history ? 1.0 : 0.0;
+    list[13] = dt_history;
     const int size = sizeof(list);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 12, fp);
+    fwrite(list, sizeof(double), 14, fp);
   }
 }
 
 void FixTriboSPH::restart(char *buf)
 {
   const auto *list = (double *) buf;
+  const bool history = list[0] >= RESTART_HISTORY;
   const bool outside_total = list[0] >= RESTART_OUTSIDE;
   const bool heat_total = list[0] >= RESTART_DISSIPATED;
   const bool totals = list[0] >= RESTART_PLASTIC;
-  const double marker = outside_total
-      ? RESTART_OUTSIDE
-      : (heat_total ? RESTART_DISSIPATED : (totals ? RESTART_PLASTIC : 0.0));
+  const double marker = history ? RESTART_HISTORY
+      : outside_total           ? RESTART_OUTSIDE
+      : heat_total              ? RESTART_DISSIPATED
+      : totals                  ? RESTART_PLASTIC
+                                : 0.0;
   rates.restore(list[0] - marker);
   plastic_work = totals ? list[1] : 0.0;
   cold_work = totals ? list[2] : 0.0;
@@ -910,6 +983,9 @@ void FixTriboSPH::restart(char *buf)
     outside.unpack(list + 6);
     thermoelastic.unpack(list + 9);
   }
+  // (older files: the first step after them predicts rho and S by Euler)
+  have_history = history && list[12] != 0.0;
+  dt_history = history ? list[13] : 0.0;
 }
 
 /* ---------------------------------------------------------------------- */

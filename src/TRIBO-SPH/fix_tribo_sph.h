@@ -29,6 +29,9 @@ namespace TriboSPH {
     virtual void release_hub() = 0;
     // the style's name, for the hub's messages ("Pair style tribo/contact")
     virtual const char *client_name() const = 0;
+    // the largest angular frequency of the style's springs over the owned atoms, which the
+    // acoustic limit of the time step does not see (0: none)
+    virtual double spring_frequency_local() const { return 0.0; }
 
    protected:
     ~HubClient() = default;    // not deleted through this interface
@@ -190,8 +193,13 @@ class FixTriboSPH : public Fix {
   int adapt;       // set the time step to the CFL estimate at setup and after every step
   int move;        // integrate x and v (else another fix moves the atoms)
   int evolve;      // integrate rho, u and S
-  int irho, ie, is, idrho0, ide0, ids0, if0, iep, iepr;
-  std::string propid, rateid, plasticid;
+  int predictor;   // PREDICT_AB2 or PREDICT_EULER: how rho and S are predicted
+  int irho, ie, is, idrho0, ide0, ids0, if0, iep, iepr, idrho1, ids1;
+  std::string propid, rateid, plasticid, histid;
+  // the rates of rho and S of the step before the last (idrho1, ids1) hold, and that step's
+  // length: the second-order (Adams-Bashforth) predictor can use them
+  bool have_history;
+  double dt_history;
   double plastic_work, cold_work;    // running totals over the group
   TriboSPH::RunningTotal dissipated;  // the heat the solid dissipated so far (heat dissipated)
   TriboSPH::RunningTotal outside;     // the energy delivered to atoms outside the group so far
@@ -218,7 +226,8 @@ class FixTriboSPH : public Fix {
   void grow_scratch();
   void fill_smoothing_length(int n);
   void prepare_pass();
-  void store_rates();
+  void store_rates(bool shift);
+  double extrapolation() const;
   void plastic_return();
   void check_partners();
   void check_tables();

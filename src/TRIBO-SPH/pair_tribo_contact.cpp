@@ -245,6 +245,7 @@ void PairTriboContact::init_style()
   }
   neighbor->add_request(this, NeighConst::REQ_HISTORY);
   tau_yield = 0;    // (init_one sets it where a pair of types takes tau from the yield stress)
+  kmax.assign(atom->ntypes + 1, 0.0);    // (and this)
 
   // the history fix takes the placeholder's place at the first run; a history fix that is
   // gone (an unfix) would lose every stick displacement: that is an error, not a fresh start
@@ -270,6 +271,15 @@ void PairTriboContact::init_style()
 /* ----------------------------------------------------------------------
    Young's or the shear modulus of a type, from the material pair tribo/sph handed the hub
 ------------------------------------------------------------------------- */
+
+double PairTriboContact::spring_frequency_local() const
+{
+  // (before the first run's init no pair of types has a stiffness yet)
+  if (incontact < 0 || kmax.empty()) return 0.0;
+  return TriboSPH::spring_frequency_local(atom, atom->dvector[incontact], kmax);
+}
+
+/* ---------------------------------------------------------------------- */
 
 double PairTriboContact::elastic_modulus(int type, bool shear) const
 {
@@ -298,6 +308,9 @@ double PairTriboContact::init_one(int i, int j)
   };
   kn[i][j] = (kn_set[i][j] == AUTO) ? series(false) : kn_set[i][j];
   kt[i][j] = (kt_set[i][j] == AUTO) ? series(true) : kt_set[i][j];
+  const double kij = MAX(kn[i][j], kt[i][j]);
+  kmax[i] = MAX(kmax[i], kij);
+  kmax[j] = MAX(kmax[j], kij);
   if (tau_set[i][j] == AUTO) {
     tau_yield = 1;
     const bool plastic = with_material && (fix_sph->materials().model[i].plastic() ||

@@ -49,6 +49,7 @@ class PairTriboContact : public Pair, public TriboSPH::HubClient {
 
   void release_hub() override { fix_sph = nullptr; }
   const char *client_name() const override { return "Pair style tribo/contact"; }
+  double spring_frequency_local() const override;
 
   // the fixed IDs of the fixes this style makes (one tribo/contact per LAMMPS instance)
   static constexpr const char *HISTORY_ID = "TRIBO_CONTACT_HISTORY";
@@ -61,6 +62,7 @@ class PairTriboContact : public Pair, public TriboSPH::HubClient {
   int conduction_flag;
   double **dist, **area, **kn_set, **kt_set, **tau_set, **part;    // as pair_coeff gave them
   double **kn, **kt;                                               // as init_one set them
+  std::vector<double> kmax;    // per type: the stiffest kn or kt of its pairs (init_one)
   double **cut;
 
   TriboSPH::RunningTotal qtotal;    // slip heat so far (all ranks)

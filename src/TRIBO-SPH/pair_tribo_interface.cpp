@@ -249,6 +249,17 @@ void PairTriboInterface::init_style()
     fix_sph->set_temperature_reader(this, noise_seed != 0);
   }
   neighbor->add_request(this);
+  kmax.assign(atom->ntypes + 1, 0.0);    // (init_one sets it)
+}
+
+/* ----------------------------------------------------------------------
+   the springs' frequency for the hub's time step, from the contacts of the last force pass
+------------------------------------------------------------------------- */
+
+double PairTriboInterface::spring_frequency_local() const
+{
+  if (!ncontact || kmax.empty()) return 0.0;
+  return TriboSPH::spring_frequency_local(atom, ncontact, kmax);
 }
 
 /* ----------------------------------------------------------------------
@@ -270,6 +281,9 @@ double PairTriboInterface::init_one(int i, int j)
   kx[j][i] = kx[i][j];
   ky[j][i] = ky[i][j];
   kz[j][i] = kz[i][j];
+  const double kij = MAX(kx[i][j], MAX(ky[i][j], kz[i][j]));
+  kmax[i] = MAX(kmax[i], kij);
+  kmax[j] = MAX(kmax[j], kij);
   r0[j][i] = r0[i][j];
   cut[j][i] = cut[i][j];
   return cut[i][j];

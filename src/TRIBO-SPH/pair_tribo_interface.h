@@ -44,6 +44,7 @@ class PairTriboInterface : public Pair, public TriboSPH::HubClient {
 
   void release_hub() override { fix_sph = nullptr; }
   const char *client_name() const override { return "Pair style tribo/interface"; }
+  double spring_frequency_local() const override;
 
   // the per-atom sums of one pass, declared once (reverse communication follows the list):
   // the interface force, the heat power, the number of spring contacts
@@ -62,6 +63,7 @@ class PairTriboInterface : public Pair, public TriboSPH::HubClient {
   double dash_n, dash_t;  // dashpot: normal and tangential damping (force/velocity)
   int noise_seed;         // > 0: the dashpot's random partner at the pairs' temperature
   double **kx, **ky, **kz, **r0, **cut;
+  std::vector<double> kmax;    // per type: the stiffest spring of its pairs (init_one)
 
   int nmax;
   double **fint;       // interface force on each atom (3)

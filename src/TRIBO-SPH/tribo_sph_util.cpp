@@ -16,6 +16,7 @@
 #include "tokenizer.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <mpi.h>
@@ -265,4 +266,16 @@ bool TriboSPH::image_shift(const Domain *domain, const double *d)
   for (int k = 0; k < 3; k++)
     if (domain->periodicity[k] && std::fabs(s[k]) >= 0.5) return true;
   return false;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double TriboSPH::spring_frequency_local(const Atom *atom, const double *ncontact,
+                                        const std::vector<double> &kmax)
+{
+  double w2 = 0.0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (ncontact[i] > 0.0)
+      w2 = std::max(w2, 2.0 * ncontact[i] * kmax[atom->type[i]] / atom_mass(atom, i));
+  return std::sqrt(w2);
 }

@@ -80,6 +80,12 @@ namespace TriboSPH {
   // index of a double-valued custom per-atom vector (ncols 0) or array (ncols > 0)
   int custom_index(LAMMPS *lmp, const char *name, int ncols);
 
+  // the largest angular frequency of the contact springs of the owned atoms: atom i with n_i
+  // touching pairs, each at most kmax[type i] stiff (force/length), has omega_i^2 <=
+  // 2 n_i kmax / m_i (Gershgorin's bound for partners of comparable mass); 0 without contacts
+  double spring_frequency_local(const Atom *atom, const double *ncontact,
+                                const std::vector<double> &kmax);
+
   // The fix property/atom instances that hold a style's per-atom state.  A style creates
   // those that do not exist (the user may have declared one before read_data, or a restart
   // file may have restored it) and deletes only the ones it created, when it is deleted.
