@@ -310,6 +310,13 @@ TEST_F(PairContact, StickThenSlipAtTauAWithTheHeatByHand)
     const double fn = (f2[0] * dx[0] + f2[2] * dx[2]) / rsq;
     const double ft = std::hypot(f2[0] - fn * dx[0], f2[2] - fn * dx[2]);
     ASSERT_NEAR(ft, kt * s, 1e-12) << "step " << n;
+    // the split of the force on the atom of the higher type (2): along the line of centres
+    // (elements 5-7), the junction's rest (8-10), by hand from its force
+    for (int a = 0; a < 3; a++) {
+      ASSERT_NEAR(pvec(4 + a), fn * dx[a], 1e-12) << "step " << n << " normal " << a;
+      ASSERT_NEAR(pvec(7 + a), f2[a] - fn * dx[a], 1e-12) << "step " << n << " junction " << a;
+    }
+    ASSERT_NEAR(std::hypot(pvec(7), pvec(9)), kt * s, 1e-12);
     ASSERT_NEAR(pvec(0) * 0.01, heat, 1e-14) << "step " << n;
     // type 1 gets f of it, type 2 the rest
     ASSERT_NEAR(atom_value("tribo_qslip", 1), f * pvec(0), 1e-14);

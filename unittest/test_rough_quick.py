@@ -10,7 +10,10 @@ Physics checks:
 - the energy budget: drive work + work of the load = kinetic + contact potential + internal
   energy of the SPH solids, to 1 % of the drive work;
 - the real contact area grows with the load (3 times the load: a larger area by more than
-  its scatter).
+  its scatter);
+- the slider's momentum balance: the contact's x-force on the slider from the pair's sums
+  (its normal and junction parts, compute pair tribo/contact) against the drive's force from
+  fix setforce, within 5 % of mu.
 Bookkeeping (the styles' plumbing, not physics):
 - the thermal energy from the temperatures (fix tribo/heat, sum m H(T)) against the heat the
   sources booked (the contact's slip heat + beta times the plastic work + the viscous heat of
@@ -59,6 +62,13 @@ with tempfile.TemporaryDirectory() as top:
               f"{s['budget']:.2e}")
         check(f"heat from the temperatures = heat booked, to 1 %, at {pressure} kPa",
               abs(s["heat_check"]) < 0.01, f"{s['heat_check']:.2e}")
+        # the slider's momentum balance: the contact's x-force on it (its normal and junction
+        # parts, from the pair's own sums) is what the drive pushes against, but for the
+        # slider's inertia over this short slide (measured: 2.4 % and 0.2 %)
+        carried = s["mu_normal"] + s["mu_junction"]
+        check(f"mu_normal + mu_junction = mu within 5 % at {pressure} kPa",
+              abs(carried - s["mu"]) < 0.05 * s["mu"],
+              f"{s['mu_normal']:.4f} + {s['mu_junction']:.4f} against {s['mu']:.4f}")
         d = rough_scene.read(out)
         check(f"the slip heat never falls and is >= 0 at {pressure} kPa",
               bool(np.all(np.diff(d["qslip"]) >= 0) and d["qslip"][-1] > 0))

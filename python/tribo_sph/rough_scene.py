@@ -14,13 +14,17 @@ import numpy as np
 
 COLUMNS = ("step dist ffric load mu Ar touch slip wd wl dke dpe de dth wp cw qslip tmaxs "
            "tmaxb tsl tsb qvisc").split()
+# the contact's x-force on the slider split into its normal (repulsion) and junction parts,
+# as mu: in runs from 24 Dec 2026 on
+SPLIT_COLUMNS = ("mu_normal", "mu_junction")
 BETA = 0.9    # the Taylor-Quinney fraction of pair tribo/sph's default
 
 
 def read(rundir):
     """The columns of rough.dat as a dict of arrays."""
     data = np.loadtxt(os.path.join(rundir, "rough.dat"), ndmin=2)
-    return {name: data[:, k] for k, name in enumerate(COLUMNS)}
+    names = COLUMNS + (list(SPLIT_COLUMNS) if data.shape[1] > len(COLUMNS) else [])
+    return {name: data[:, k] for k, name in enumerate(names)}
 
 
 def parameters(rundir):
@@ -52,6 +56,12 @@ def summary(rundir, skip=0.25, nblock=5):
     d, p = read(rundir), parameters(rundir)
     steady = d["dist"] >= skip * d["dist"][-1]
     mu, mu_se = block_mean(d["mu"][steady], nblock)
+    split = {}
+    if "mu_junction" in d:
+        # what carries mu: the contact's x-force on the slider along the pairs' lines of
+        # centres (the repulsion of inclined pairs) and the junctions' rest
+        for k in SPLIT_COLUMNS:
+            split[k], split[k + "_se"] = block_mean(d[k][steady], nblock)
     end = {k: v[-1] for k, v in d.items()}
     wd, wl = end["wd"], end["wl"]
     stored = end["dke"] + end["dpe"] + end["de"]
@@ -82,6 +92,7 @@ def summary(rundir, skip=0.25, nblock=5):
         "slider_share": float(p["mslider"] * dt_sl[-1] /
                               (p["mslider"] * dt_sl[-1] + p["msubstrate"] * dt_sb[-1])),
         "distance": float(d["dist"][-1]),
+        **split,
     }
 
 

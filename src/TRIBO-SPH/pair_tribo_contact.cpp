@@ -73,8 +73,10 @@ PairTriboContact::PairTriboContact(LAMMPS *lmp) :
   props.ensure(lmp, "Pair style tribo/contact", ATOM_ID, {ATOM_PROPS});
   find_atom_props();
   // compute pair tribo/contact: [1] slip heat power, [2] slip heat so far, [3] touching
-  // pairs, [4] pairs at the junction strength
-  nextra = 4;
+  // pairs, [4] pairs at the junction strength, [5-7] the force of the touching pairs on the
+  // atoms of the higher type along the line of centres (x, y, z), [8-10] the rest of it,
+  // the junctions' (tangential) part: what carries the friction
+  nextra = 4 + 2 * NSPLIT;
   pvector = new double[nextra];
   single_extra = 0;
 }
@@ -352,7 +354,8 @@ void PairTriboContact::compute(int eflag, int vflag)
 
   const int key = (((evflag ? 1 : 0) * 2 + (force->newton_pair ? 1 : 0)) * 2 + tau_yield) *
           2 + (cond_on ? 1 : 0);
-  double mine[3] = {0.0, 0.0, 0.0};    // slip heat power, touching and slipping pairs owned here
+  // slip heat power, touching and slipping pairs owned here, the force split
+  double mine[3 + 2 * NSPLIT] = {};
   TriboSPH::dispatch<16>(key, [&](auto k) {
     constexpr int K = decltype(k)::value;
     eval<K / 8, (K / 4) % 2, (K / 2) % 2, K % 2>(mine);
@@ -373,6 +376,7 @@ void PairTriboContact::compute(int eflag, int vflag)
   pvector[1] = (comm->me == 0) ? qtotal.total : 0.0;
   pvector[2] = mine[1];
   pvector[3] = mine[2];
+  for (int k = 0; k < 2 * NSPLIT; k++) pvector[4 + k] = mine[3 + k];
 }
 
 /* ----------------------------------------------------------------------
@@ -418,6 +422,7 @@ void PairTriboContact::eval(double *sums)
     return TriboSPH::yield_stress(tm.yield, epsp[i], epsr[i], t, tm.tref) * inv_sqrt3;
   };
   double power = 0.0, touching = 0.0, slipping = 0.0;
+  double normal[NSPLIT] = {}, junction[NSPLIT] = {};
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -471,6 +476,15 @@ void PairTriboContact::eval(double *sums)
         }
         q = c.heat;
         touching += share;
+        if (itype != jtype) {
+          // the pair's force on the atom of the higher type, split along the line of centres
+          const double sign = (jtype > itype) ? -share : share;
+          const double along = (c.f[0] * dx[0] + c.f[1] * dx[1] + c.f[2] * dx[2]) / rsq;
+          for (int a = 0; a < NSPLIT; a++) {
+            normal[a] += sign * along * dx[a];
+            junction[a] += sign * (c.f[a] - along * dx[a]);
+          }
+        }
         if (c.slip) slipping += share;
         if (EVFLAG)
           ev_tally_xyz(i, j, nlocal, NEWTON, c.energy, 0.0, c.f[0], c.f[1], c.f[2], dx[0], dx[1],
@@ -502,6 +516,10 @@ void PairTriboContact::eval(double *sums)
   sums[0] += power;
   sums[1] += touching;
   sums[2] += slipping;
+  for (int a = 0; a < NSPLIT; a++) {
+    sums[3 + a] += normal[a];
+    sums[3 + NSPLIT + a] += junction[a];
+  }
 }
 
 /* ---------------------------------------------------------------------- */

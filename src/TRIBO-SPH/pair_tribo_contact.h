@@ -54,7 +54,8 @@ class PairTriboContact : public Pair, public TriboSPH::HubClient {
   // the fixed IDs of the fixes this style makes (one tribo/contact per LAMMPS instance)
   static constexpr const char *HISTORY_ID = "TRIBO_CONTACT_HISTORY";
   static constexpr const char *ATOM_ID = "TRIBO_CONTACT_ATOM";
-  static constexpr int AUTO = -1;    // a stiffness from the material, tau from the yield stress
+  static constexpr int AUTO = -1;
+  static constexpr int NSPLIT = 3;    // the components of each part of the force split    // a stiffness from the material, tau from the yield stress
   // the placeholder of the history fix until the first run
   static std::string dummy_id() { return std::string(HISTORY_ID) + "_DUMMY"; }
 
