@@ -7,8 +7,8 @@
    with du/dt from pair tribo/sph (work of the stress and viscosity plus conduction with
    kappa(T)), the heat from the interface, and C_p(T), kappa(T) from a thermal table.  Both
    rates are fix tribo/sph's, which also integrates u from them: u is the energy, T the
-   thermal state derived from the same power.  Same predictor-corrector as fix tribo/sph.
-   Groups may be held at a fixed temperature.
+   thermal state derived from the same power.  The predictor-corrector of fix tribo/sph's
+   energy (Euler, trapezoidal).  Groups may be held at a fixed temperature.
 ------------------------------------------------------------------------- */
 
 #include "fix_tribo_heat.h"
