@@ -271,7 +271,7 @@ void PairTriboContact::init_style()
 }
 
 /* ----------------------------------------------------------------------
-   Young's or the shear modulus of a type, from the material pair tribo/sph handed the hub
+   the springs' frequency for the hub's time step, from the touching pairs of the last pass
 ------------------------------------------------------------------------- */
 
 double PairTriboContact::spring_frequency_local() const
@@ -281,7 +281,9 @@ double PairTriboContact::spring_frequency_local() const
   return TriboSPH::spring_frequency_local(atom, atom->dvector[incontact], kmax);
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   Young's or the shear modulus of a type, from the material pair tribo/sph handed the hub
+------------------------------------------------------------------------- */
 
 double PairTriboContact::elastic_modulus(int type, bool shear) const
 {
