@@ -20,6 +20,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "fix.h"
 #include "force.h"
 #include "input.h"
@@ -218,6 +219,9 @@ TEST_F(PairContact, NormalForceByHand)
   // thermo normalises by the 2 atoms (units lj)
   EXPECT_NEAR(2.0 * eval("pe"), 0.5 * 100.0 * 0.15 * 0.15, 1e-12);
   EXPECT_EQ(pvec(2), 1.0) << "one touching pair";
+  // the contact pressure of each atom: the pair's normal load over the face area A = 1
+  EXPECT_NEAR(atom_value("tribo_pcontact", 1), 100.0 * 0.15, 1e-12);
+  EXPECT_NEAR(atom_value("tribo_pcontact", 2), 100.0 * 0.15, 1e-12);
 }
 
 // kn = E A / d and kt = G A / d with the series mean of the two materials
@@ -353,12 +357,21 @@ class ContactHistory : public PairContact {
     for (int t = 1; t <= n; t++) out[t] = force_of(t);
     return out;
   }
+  // the contact pressure of every atom (a 1-vector per tag, to compare as the forces)
+  std::map<int, std::vector<double>> pressures()
+  {
+    std::map<int, std::vector<double>> out;
+    const int n = (int) lmp->atom->natoms;
+    for (int t = 1; t <= n; t++) out[t] = {atom_value("tribo_pcontact", t)};
+    return out;
+  }
   static double worst(const std::map<int, std::vector<double>> &a,
                       const std::map<int, std::vector<double>> &b)
   {
     double w = 0.0;
     for (const auto &kv : a)
-      for (int c = 0; c < 3; c++) w = std::max(w, std::fabs(kv.second[c] - b.at(kv.first)[c]));
+      for (size_t c = 0; c < kv.second.size(); c++)
+        w = std::max(w, std::fabs(kv.second[c] - b.at(kv.first)[c]));
     return w;
   }
   static double largest(const std::map<int, std::vector<double>> &a)
@@ -414,11 +427,13 @@ TEST_F(ContactHistory, SurvivesARestartBitForBit)
 }
 
 // on 2 ranks the slider crosses the boundary between them (its atoms migrate, and their
-// history with them): the forces are those of one rank; newton off alike
+// history with them): the forces are those of one rank; newton off alike.  So are the
+// contact pressures (their ghosts' parts come back by the reverse communication), and each
+// is the sum of the normal loads of the atom's touching pairs by hand over A = 1
 TEST_F(ContactHistory, MigrationAndNewtonOffAsOneRank)
 {
   // the reference: each rank alone, in an instance of its own
-  std::map<int, std::vector<double>> ref;
+  std::map<int, std::vector<double>> ref, pref;
   close();
   {
     std::vector<std::string> args = {"ref", "-log", "none", "-nocite", "-screen", "none"};
@@ -428,10 +443,31 @@ TEST_F(ContactHistory, MigrationAndNewtonOffAsOneRank)
     cmd("plugin load " + plugin_file());
     scene({"neigh_modify every 1 delay 0 check yes"});
     cmd("run 300 post no");
+    int flag, cols;
+    const int ip = lmp->atom->find_custom("tribo_pcontact", flag, cols);
     for (int t = 1; t <= (int) lmp->atom->natoms; t++) {
       const int i = lmp->atom->map(t);
       ref[t] = {lmp->atom->f[i][0], lmp->atom->f[i][1], lmp->atom->f[i][2]};
+      pref[t] = {lmp->atom->dvector[ip][i]};
     }
+    // the pressures by hand: kn (d - r) / A over the pairs within d (d 1.2, kn 100, A 1)
+    double **x = lmp->atom->x;
+    const int n = lmp->atom->nlocal;
+    double loaded = 0.0;
+    for (int i = 0; i < n; i++) {
+      double p = 0.0;
+      for (int j = 0; j < n; j++) {
+        if (lmp->atom->type[i] == lmp->atom->type[j]) continue;
+        double dx[3];
+        for (int a = 0; a < 3; a++) dx[a] = x[i][a] - x[j][a];
+        lmp->domain->minimum_image(dx);
+        const double r = std::sqrt(dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2]);
+        if (r < 1.2) p += 100.0 * (1.2 - r);
+      }
+      EXPECT_NEAR(lmp->atom->dvector[ip][i], p, 1e-12 * (1.0 + p)) << "tag " << lmp->atom->tag[i];
+      loaded = std::max(loaded, p);
+    }
+    EXPECT_GT(loaded, 1.0) << "some atoms touch";
     delete lmp;
     lmp = nullptr;
   }
@@ -445,6 +481,8 @@ TEST_F(ContactHistory, MigrationAndNewtonOffAsOneRank)
     cmd("run 300 post no");
     const auto got = forces();
     EXPECT_LT(worst(got, ref), 1e-12 * largest(ref)) << newton;
+    const auto pgot = pressures();
+    EXPECT_LT(worst(pgot, pref), 1e-12 * largest(pref)) << newton;
   }
 }
 

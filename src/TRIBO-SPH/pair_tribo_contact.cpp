@@ -39,7 +39,7 @@
 using namespace LAMMPS_NS;
 using TriboSPH::atom_mass;
 
-static constexpr char ATOM_PROPS[] = "d_tribo_qslip d_tribo_ncontact ghost no";
+static constexpr char ATOM_PROPS[] = "d_tribo_qslip d_tribo_ncontact d_tribo_pcontact ghost no";
 // the history of a pair: the stick displacement xi and dx = x_i - x_j at the last step (the
 // exact relative displacement of a step is their change: no velocities needed)
 static constexpr int NHISTORY = 6;
@@ -50,7 +50,7 @@ PairTriboContact::PairTriboContact(LAMMPS *lmp) :
     Pair(lmp), conduction_flag(0), dist(nullptr), area(nullptr), kn_set(nullptr),
     kt_set(nullptr), tau_set(nullptr), part(nullptr), kn(nullptr), kt(nullptr), cut(nullptr),
     cond_on(0), tau_yield(0), fix_sph(nullptr), fix_history(nullptr), iqslip(-1), incontact(-1),
-    comm_stage(STAGE_COUNT)
+    ipress(-1), comm_stage(STAGE_COUNT)
 {
   restartinfo = 1;
   writedata = 1;
@@ -61,9 +61,10 @@ PairTriboContact::PairTriboContact(LAMMPS *lmp) :
   // fix neigh/history keeps the history of every pair of the list, not only of the pairs a
   // finite-size list marks as touching (this list does not mark them)
   beyond_contact = 1;
-  // the touching pairs of each atom (forward and reverse), then the heat power (reverse)
+  // the touching pairs of each atom (forward and reverse), then the heat power and the
+  // contact pressure (reverse)
   comm_forward = 1;
-  comm_reverse = 1;
+  comm_reverse = 2;
   // (refused before anything is allocated: a constructor that throws runs no destructor)
   if (modify->get_fix_by_id(HISTORY_ID) || modify->get_fix_by_id(dummy_id()))
     error->all(FLERR, "Pair style tribo/contact may be defined once per simulation (its history "
@@ -139,6 +140,7 @@ void PairTriboContact::find_atom_props()
 {
   iqslip = TriboSPH::custom_index(lmp, "tribo_qslip", 0);
   incontact = TriboSPH::custom_index(lmp, "tribo_ncontact", 0);
+  ipress = TriboSPH::custom_index(lmp, "tribo_pcontact", 0);
 }
 
 /* ----------------------------------------------------------------------
@@ -266,7 +268,7 @@ void PairTriboContact::init_style()
   fix_history->pair = this;
   if (!modify->get_fix_by_id(ATOM_ID))
     error->all(FLERR, "Pair style tribo/contact: its per-atom fix {} (d_tribo_qslip, "
-                      "d_tribo_ncontact) was deleted; define the pair style again", ATOM_ID);
+                      "d_tribo_ncontact, d_tribo_pcontact) was deleted; define the pair style again", ATOM_ID);
   find_atom_props();
 }
 
@@ -351,7 +353,9 @@ void PairTriboContact::compute(int eflag, int vflag)
   const int nall = atom->nlocal + atom->nghost;
   const int nzero = force->newton_pair ? nall : atom->nlocal;
   double *qslip = atom->dvector[iqslip];
+  double *press = atom->dvector[ipress];
   std::fill(qslip, qslip + nzero, 0.0);
+  std::fill(press, press + nzero, 0.0);
   count_contacts();
 
   const int key = (((evflag ? 1 : 0) * 2 + (force->newton_pair ? 1 : 0)) * 2 + tau_yield) *
@@ -385,7 +389,7 @@ void PairTriboContact::compute(int eflag, int vflag)
    adds to sums the slip heat power of the pairs owned here and their numbers touching and
    at the junction strength; the slip heat and contact conduction go to d_tribo_qslip
    (conduction is not slip heat: it goes there too, as the heat power across the contact,
-   but not into the sums)
+   but not into the sums), each pair's normal load over the face area A to d_tribo_pcontact
 ------------------------------------------------------------------------- */
 
 template <int EVFLAG, int NEWTON, int TAU, int COND>
@@ -402,6 +406,7 @@ void PairTriboContact::eval(double *sums)
   int **firsttouch = fix_history->firstflag;
   double **firstxi = fix_history->firstvalue;
   double *qslip = atom->dvector[iqslip];
+  double *press = atom->dvector[ipress];
   const double *ncontact = atom->dvector[incontact];
   const double *temp = atom->temperature;
   const double *rho = COND ? fix_sph->density() : nullptr;
@@ -476,6 +481,10 @@ void PairTriboContact::eval(double *sums)
           f[j][1] -= c.f[1];
           f[j][2] -= c.f[2];
         }
+        // the pressure on each face: its particle's area A carries the pair's normal load
+        const double pn = c.normal / area[itype][jtype];
+        press[i] += pn;
+        if (jown) press[j] += pn;
         q = c.heat;
         touching += share;
         if (itype != jtype) {
@@ -574,15 +583,33 @@ void PairTriboContact::unpack_forward_comm(int n, int first, double *buf)
 
 int PairTriboContact::pack_reverse_comm(int n, int first, double *buf)
 {
-  const double *v = atom->dvector[comm_stage == STAGE_COUNT ? incontact : iqslip];
-  for (int k = 0; k < n; k++) buf[k] = v[first + k];
-  return n;
+  if (comm_stage == STAGE_COUNT) {
+    const double *v = atom->dvector[incontact];
+    for (int k = 0; k < n; k++) buf[k] = v[first + k];
+    return n;
+  }
+  const double *q = atom->dvector[iqslip], *p = atom->dvector[ipress];
+  int m = 0;
+  for (int k = first; k < first + n; k++) {
+    buf[m++] = q[k];
+    buf[m++] = p[k];
+  }
+  return m;
 }
 
 void PairTriboContact::unpack_reverse_comm(int n, int *list, double *buf)
 {
-  double *v = atom->dvector[comm_stage == STAGE_COUNT ? incontact : iqslip];
-  for (int k = 0; k < n; k++) v[list[k]] += buf[k];
+  if (comm_stage == STAGE_COUNT) {
+    double *v = atom->dvector[incontact];
+    for (int k = 0; k < n; k++) v[list[k]] += buf[k];
+    return;
+  }
+  double *q = atom->dvector[iqslip], *p = atom->dvector[ipress];
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    q[list[k]] += buf[m++];
+    p[list[k]] += buf[m++];
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -711,7 +738,7 @@ void *PairTriboContact::extract(const char *name, int &dim)
 
 /* ----------------------------------------------------------------------
    per local atom, from the last force evaluation: the heat power across the contact (slip
-   heat and contact conduction) and the number of touching pairs
+   heat and contact conduction), the number of touching pairs and the contact pressure
 ------------------------------------------------------------------------- */
 
 void *PairTriboContact::extract_peratom(const char *name, int &ncol)
@@ -719,6 +746,7 @@ void *PairTriboContact::extract_peratom(const char *name, int &ncol)
   ncol = 0;
   if (strcmp(name, "contact_heat") == 0) return (void *) atom->dvector[iqslip];
   if (strcmp(name, "contacts") == 0) return (void *) atom->dvector[incontact];
+  if (strcmp(name, "contact_pressure") == 0) return (void *) atom->dvector[ipress];
   return nullptr;
 }
 

@@ -54,8 +54,8 @@ class PairTriboContact : public Pair, public TriboSPH::HubClient {
   // the fixed IDs of the fixes this style makes (one tribo/contact per LAMMPS instance)
   static constexpr const char *HISTORY_ID = "TRIBO_CONTACT_HISTORY";
   static constexpr const char *ATOM_ID = "TRIBO_CONTACT_ATOM";
-  static constexpr int AUTO = -1;
-  static constexpr int NSPLIT = 3;    // the components of each part of the force split    // a stiffness from the material, tau from the yield stress
+  static constexpr int AUTO = -1;    // a stiffness from the material, tau from the yield stress
+  static constexpr int NSPLIT = 3;   // the components of each part of the force split
   // the placeholder of the history fix until the first run
   static std::string dummy_id() { return std::string(HISTORY_ID) + "_DUMMY"; }
 
@@ -72,7 +72,9 @@ class PairTriboContact : public Pair, public TriboSPH::HubClient {
   FixTriboSPH *fix_sph;
   class FixNeighHistory *fix_history;
   TriboSPH::PropertyFixes props;
-  int iqslip, incontact;    // d_tribo_qslip (slip heat power), d_tribo_ncontact (touching pairs)
+  // d_tribo_qslip (heat power across the contact), d_tribo_ncontact (touching pairs),
+  // d_tribo_pcontact (contact pressure)
+  int iqslip, incontact, ipress;
   enum { STAGE_COUNT, STAGE_HEAT };
   int comm_stage;    // what the reverse communication carries
 

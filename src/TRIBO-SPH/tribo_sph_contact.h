@@ -109,6 +109,7 @@ inline double contact_conduction(double rsq, double hij, double kcut, double eps
 // is left as it is and only the force is capped.
 struct ContactForce {
   double f[3];      // the force on atom i
+  double normal;    // the repulsion kn (d - r) (force, >= 0): the pair's normal load
   double energy;    // U_n + U_t (U_t: what the spring stores)
   double heat;      // the slip heat of the step (energy, >= 0)
   bool slip;        // the pair is at the junction strength
@@ -117,9 +118,10 @@ struct ContactForce {
 inline ContactForce contact_force(const double *dx, double rsq, const double *du, double d,
                                   double kn, double kt, double fmax, double *xi, bool update)
 {
-  ContactForce c{{0.0, 0.0, 0.0}, 0.0, 0.0, false};
+  ContactForce c{{0.0, 0.0, 0.0}, 0.0, 0.0, 0.0, false};
   const double r = std::sqrt(rsq);
-  const double fn = kn * (d - r) / r;
+  c.normal = kn * (d - r);
+  const double fn = c.normal / r;
   double len_old = 0.0;
   if (update) {
     const double len2 = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2];
