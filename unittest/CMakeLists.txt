@@ -195,6 +195,9 @@ set(PYTHON_TEST_ENV "MPLBACKEND=Agg;PYTHONPATH=${CMAKE_SOURCE_DIR}/python")
 if(EXISTS /usr/bin/python3)
   add_test(NAME test_analysis COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_analysis.py)
   set_tests_properties(test_analysis PROPERTIES ENVIRONMENT "${PYTHON_TEST_ENV}")
+  # the Hertz analysis of examples/contact-mechanics on synthetic pressures
+  add_test(NAME test_hertz COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_hertz.py)
+  set_tests_properties(test_hertz PROPERTIES ENVIRONMENT "${PYTHON_TEST_ENV}")
 endif()
 
 # the closed forms the checks compare with: Jaeger's moving band source, and the thermally
@@ -238,6 +241,9 @@ add_scene_test(test_scene_rigid 900)
 add_scene_test(test_contact_quick 600)
 # the friction-rough scene, quick variant, at two loads on 2 ranks (about 30 s here)
 add_scene_test(test_rough_quick 600)
+# Hertz's line and point contact and Tabor's hardness through pair tribo/contact and SPH
+# solids, on 2 ranks (about 60 s)
+add_scene_test(test_hertz_scene 300)
 # pair tribo/sph correction gradient: conduction at a free surface and a small cube's stiffness
 # against closed forms (50 s)
 add_scene_test(test_correction_scene 300)

@@ -1,0 +1,84 @@
+#!/usr/bin/python3
+"""Hertz's contact, quick variants (examples/contact-mechanics/in.hertz at m 3: the line
+contact's half-width about 3.5 lattice spacings, the point contact's radius about 4.1), on
+2 MPI ranks.
+usage: test_hertz_scene.py <lmp> <plugin dir> <potentials dir>
+
+Physics checks (against Hertz's closed forms, Johnson 1985, sec. 4.2, for the load the
+faces' pressures carry, Hertz's pressure averaged over each particle's face cell; measured
+here on the line: +0.05 %, +1.4 %, 1.2 %; on the point: +2.6 %, -1.8 %, 3.5 %):
+- the half-width from the pressures' second moment within 2 % (line), 4 % (point) of Hertz's;
+- the peak pressure within 3 % of Hertz's p0;
+- the profile's rms deviation from Hertz's below 3 % (line), 5 % (point) of p0;
+- static equilibrium: the load per length from the layer's face pressures (d_tribo_pcontact)
+  against the force on the cylinder's top within 0.1 %, and the load steady (its change over
+  the last tenth of the run below 0.1 %): the comparison is at rest, not in a transient.
+Tabor's hardness (the sphere into elastic-perfectly plastic iron at m 4, b/R 0.17, fully
+plastic): the mean pressure over the touching sites between 2.8 and 3.2 sigma_y (Tabor's
+fully plastic 2.8-3; measured 3.05 here, 2.76 at m 3, 3.04 at m 6).
+"""
+import os
+import sys
+import tempfile
+
+import numpy as np
+
+from scene_run import Checks, run_input
+from tribo_sph import hertz
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SCRIPT = os.path.join(HERE, "..", "examples", "contact-mechanics", "in.hertz")
+
+lmp, plugindir, potentials = sys.argv[1:4]
+check = Checks()
+
+
+def hertz_checks(name, args, tol_b, tol_peak, tol_rms):
+    with tempfile.TemporaryDirectory() as out:
+        r = run_input(lmp, plugindir, potentials, SCRIPT, out, args, nprocs=2)
+        check(f"{name}: the run ends", r.returncode == 0, r.stderr[-1000:])
+        if r.returncode != 0:
+            return
+        h = hertz.analyze(out)
+        db = h["b_moment"] / h["b"] - 1.0
+        dp = h["peak"] / h["p0"] - 1.0
+        check(f"{name}: half-width within {tol_b:.0%} of Hertz's", abs(db) < tol_b,
+              f"b/a {h['b_over_a']:.3f}, second moment {db:+.4f}")
+        check(f"{name}: peak pressure within {tol_peak:.0%} of Hertz's p0", abs(dp) < tol_peak,
+              f"{dp:+.4f}")
+        check(f"{name}: profile within {tol_rms:.0%} of p0 (rms)", h["profile_rms"] < tol_rms,
+              f"{h['profile_rms']:.4f}")
+        t = np.loadtxt(os.path.join(out, "hertz.dat"))
+        ftop, fface = t[-1, 1], t[-1, 2]
+        check(f"{name}: the faces carry the top's load (0.1 %)",
+              abs(fface / ftop - 1.0) < 1e-3, f"{fface:.7g} against {ftop:.7g}")
+        check(f"{name}: the dump's pressures are the faces' load",
+              abs(h["F"] / fface - 1.0) < 1e-9, f"{h['F']:.10g} against {fface:.10g}")
+        tail = t[int(0.9 * len(t)):, 2]
+        check(f"{name}: the load is steady at the end (0.1 %)",
+              (tail.max() - tail.min()) < 1e-3 * abs(fface),
+              f"{tail.min():.7g} to {tail.max():.7g}")
+
+
+def tabor_check():
+    with tempfile.TemporaryDirectory() as out:
+        r = run_input(lmp, plugindir, potentials, SCRIPT, out,
+                      ["-var", "dim", "3", "-var", "m", "4", "-var", "L", "6", "-var", "hl", "4",
+                       "-var", "hu", "3", "-var", "bR", "0.15", "-var", "depth", "0.15",
+                       "-var", "yield", "1.75e5"], nprocs=2)
+        check("tabor: the run ends", r.returncode == 0, r.stderr[-1000:])
+        if r.returncode != 0:
+            return
+        h = hertz.analyze(out)
+        ratio = h["p_mean"] / h["yield"]
+        check("tabor: mean pressure between 2.8 and 3.2 sigma_y", 2.8 < ratio < 3.2,
+              f"{ratio:.4f} at b/R {h['b_over_R']:.4f}")
+        check("tabor: fully plastic (E b / (sigma_y R) > 40)",
+              2.1e8 * h["b_over_R"] / h["yield"] > 40.0, f"{2.1e8 * h['b_over_R'] / h['yield']:.0f}")
+
+
+hertz_checks("line", ["-var", "m", "3"], 0.02, 0.03, 0.03)
+hertz_checks("point", ["-var", "dim", "3", "-var", "m", "3", "-var", "L", "8", "-var", "hl", "4",
+                       "-var", "hu", "3"], 0.04, 0.03, 0.05)
+tabor_check()
+check.finish()
