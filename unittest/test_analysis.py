@@ -157,6 +157,48 @@ class TestVelocityFits(unittest.TestCase):
         self.assertAlmostEqual(float(an.paper_tanh(50.0)), 0.30, delta=0.01)
 
 
+class TestAutocorrelation(unittest.TestCase):
+    """stats.mean_se against AR(1) series, x_k = phi x_(k-1) + e_k, whose integrated
+    autocorrelation time is (1 + phi) / (2 (1 - phi)) and whose mean's standard error is
+    known from many realisations."""
+
+    @staticmethod
+    def ar1(rng, phi, n):
+        e = rng.standard_normal(n)
+        x = np.empty(n)
+        x[0] = e[0] / np.sqrt(1.0 - phi * phi)
+        for k in range(1, n):
+            x[k] = phi * x[k - 1] + e[k]
+        return x
+
+    def test_white_noise(self):
+        rng = np.random.default_rng(3)
+        taus = [an.stats.mean_se(rng.standard_normal(2000))["tau"] for _ in range(50)]
+        self.assertAlmostEqual(float(np.mean(taus)), 0.5, delta=0.05)
+
+    def test_correlated_series(self):
+        # phi 0.9: tau 9.5; the estimated se within 15 % of the spread of 200 series' means
+        # (Sokal's window makes tau a few per cent short)
+        rng = np.random.default_rng(4)
+        runs = [an.stats.mean_se(self.ar1(rng, 0.9, 2000)) for _ in range(200)]
+        tau = float(np.mean([r["tau"] for r in runs]))
+        self.assertAlmostEqual(tau / 9.5, 1.0, delta=0.1)
+        spread = float(np.std([r["mean"] for r in runs]))
+        se = float(np.mean([r["se"] for r in runs]))
+        self.assertAlmostEqual(se / spread, 1.0, delta=0.15)
+        self.assertTrue(all(r["reliable"] for r in runs))
+        # the se of white noise would be sqrt(19) times smaller: the correlation is seen
+        self.assertGreater(se, 3.0 * float(np.mean([np.std(self.ar1(rng, 0.9, 2000)) /
+                                                     np.sqrt(2000) for _ in range(20)])))
+
+    def test_too_short_a_series_is_flagged(self):
+        # phi 0.995 (tau about 200) over 400 samples: about one independent sample
+        rng = np.random.default_rng(5)
+        r = an.stats.mean_se(self.ar1(rng, 0.995, 400))
+        self.assertFalse(r["reliable"])
+        self.assertLess(r["neff"], 10.0)
+
+
 class TestRunDirectory(unittest.TestCase):
     """analyze_single on a small synthetic run directory (figures and results.json)."""
 

@@ -5,8 +5,8 @@ and its heat that come out of the material.
 usage: test_rough_quick.py <lmp> <plugin dir> <potentials dir>
 
 Physics checks:
-- mu > 0 by more than 3 standard errors of its block means over the steady part, at both
-  loads;
+- mu > 0 by more than 3 standard errors (from mu's autocorrelation over the steady part,
+  tribo_sph.stats.mean_se), at both loads;
 - the energy budget: drive work + work of the load = kinetic + contact potential + internal
   energy of the SPH solids, to 1 % of the drive work;
 - the real contact area grows with the load (3 times the load: a larger area by more than

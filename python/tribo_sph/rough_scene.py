@@ -1,5 +1,6 @@
 """The analysis of examples/friction-rough: a run's friction coefficient with its standard
-error, the real contact area, the energy budget, the heat account and its sources, the
+error (from the autocorrelation of mu(x): stats.mean_se; the error of 5 fixed blocks beside
+it as mu_se_blocks), the real contact area, the energy budget, the heat account and its sources, the
 temperatures and the partition of the heat between the bodies.
 
     python3 -m tribo_sph.rough_scene RUNDIR [RUNDIR ...]
@@ -11,6 +12,8 @@ import re
 import sys
 
 import numpy as np
+
+from . import stats
 
 COLUMNS = ("step dist ffric load mu Ar touch slip wd wl dke dpe de dth wp cw qslip tmaxs "
            "tmaxb tsl tsb qvisc").split()
@@ -45,7 +48,8 @@ def parameters(rundir):
 
 
 def block_mean(x, nblock=5):
-    """Mean of x and its standard error from nblock equal blocks."""
+    """Mean of x and its standard error from nblock equal blocks (the study's error until
+    24 Dec 2026; too small when a block is not much longer than the force's correlation)."""
     blocks = np.array_split(np.asarray(x), nblock)
     means = np.array([b.mean() for b in blocks if len(b)])
     return means.mean(), means.std(ddof=1) / np.sqrt(len(means))
@@ -55,13 +59,16 @@ def summary(rundir, skip=0.25, nblock=5):
     """The steady part (after the fraction skip of the slide) and the account at the end."""
     d, p = read(rundir), parameters(rundir)
     steady = d["dist"] >= skip * d["dist"][-1]
-    mu, mu_se = block_mean(d["mu"][steady], nblock)
+    acf = stats.mean_se(d["mu"][steady])
+    _, se_blocks = block_mean(d["mu"][steady], nblock)
+    spacing = float(np.mean(np.diff(d["dist"][steady])))
     split = {}
     if "mu_junction" in d:
         # what carries mu: the contact's x-force on the slider along the pairs' lines of
         # centres (the repulsion of inclined pairs) and the junctions' rest
         for k in SPLIT_COLUMNS:
-            split[k], split[k + "_se"] = block_mean(d[k][steady], nblock)
+            sk = stats.mean_se(d[k][steady])
+            split[k], split[k + "_se"] = sk["mean"], sk["se"]
     end = {k: v[-1] for k, v in d.items()}
     wd, wl = end["wd"], end["wl"]
     stored = end["dke"] + end["dpe"] + end["de"]
@@ -70,7 +77,11 @@ def summary(rundir, skip=0.25, nblock=5):
     dt_sb = d["tsb"] - d["tsb"][0]
     return {
         "P_MPa": p["pressure"] * 1e-3, "V": p["V"], "T0": p["T0"], "a": p["a"],
-        "mu": mu, "mu_se": mu_se,
+        "mu": acf["mean"], "mu_se": acf["se"], "mu_se_blocks": se_blocks,
+        # the slide between effectively independent samples of mu, 2 tau dx (um), their
+        # number over the steady part, and whether the steady part is long enough for them
+        "mu_corr_length": 2.0 * acf["tau"] * spacing, "mu_neff": acf["neff"],
+        "mu_se_reliable": float(acf["reliable"]),
         "Ar_fraction": float(np.mean(d["Ar"][steady])) / p["area"],
         "touching": float(np.mean(d["touch"][steady])),
         "slipping": float(np.mean(d["slip"][steady])),

@@ -92,3 +92,46 @@ def plateau(time_or_dist, temps):
     if T.ndim == 1:
         T = T[:, None]
     return layer_rises(time_or_dist, temps) + T[0]
+
+
+def integrated_autocorrelation(x, c=5.0):
+    """The integrated autocorrelation time of the series x, in samples, with Sokal's
+    automatic window (A. D. Sokal, "Monte Carlo methods in statistical mechanics", 1996):
+    tau(M) = 1/2 + sum_{k=1..M} rho(k), M the smallest lag with M >= c tau(M).  rho from the
+    FFT of the series less its mean.  Returns (tau, M); tau = 1/2 for white noise."""
+    x = np.asarray(x, dtype=float)
+    n = x.size
+    if n < 2:
+        return float("nan"), 0
+    y = x - x.mean()
+    var = np.dot(y, y) / n
+    if not var > 0:
+        return 0.5, 0
+    f = np.fft.rfft(y, 2 * n)
+    acf = np.fft.irfft(f * np.conj(f))[:n] / (n * var)
+    tau = 0.5
+    for m in range(1, n):
+        tau += acf[m]
+        if m >= c * tau:
+            return float(tau), m
+    return float(tau), n - 1
+
+
+def mean_se(x, c=5.0):
+    """The mean of a correlated series and its standard error from the integrated
+    autocorrelation time, se = sqrt(2 tau var / N) (not from fixed blocks, which understate it
+    when a block is not much longer than the correlation).  Returns a dict: mean, se, tau
+    (samples), neff = N / (2 tau) (the effectively independent samples) and reliable (neff >=
+    10 and the window M below N / 4: else the series is too short for its own correlation and
+    the se is a lower bound)."""
+    x = np.asarray(x, dtype=float)
+    n = x.size
+    tau, m = integrated_autocorrelation(x, c)
+    if n < 2 or not np.isfinite(tau):
+        return {"mean": float(np.mean(x)) if n else float("nan"), "se": float("nan"),
+                "tau": tau, "neff": float(n), "reliable": False}
+    tau = max(tau, 0.5)
+    var = float(np.var(x))
+    neff = n / (2.0 * tau)
+    return {"mean": float(np.mean(x)), "se": float(np.sqrt(var / neff)), "tau": tau,
+            "neff": neff, "reliable": bool(neff >= 10.0 and m < n / 4)}
