@@ -241,9 +241,9 @@ add_scene_test(test_scene_rigid 900)
 add_scene_test(test_contact_quick 600)
 # the friction-rough scene, quick variant, at two loads on 2 ranks (about 30 s here)
 add_scene_test(test_rough_quick 600)
-# Hertz's line and point contact and Tabor's hardness through pair tribo/contact and SPH
-# solids, on 2 ranks (about 60 s)
-add_scene_test(test_hertz_scene 300)
+# Hertz's line and point contact, Tabor's hardness and a flat-on-flat shear through pair
+# tribo/contact and SPH solids, on 2 ranks (about 70 s)
+add_scene_test(test_contact_mechanics 300)
 # pair tribo/sph correction gradient: conduction at a free surface and a small cube's stiffness
 # against closed forms (50 s)
 add_scene_test(test_correction_scene 300)

@@ -2,7 +2,7 @@
 """Hertz's contact, quick variants (examples/contact-mechanics/in.hertz at m 3: the line
 contact's half-width about 3.5 lattice spacings, the point contact's radius about 4.1), on
 2 MPI ranks.
-usage: test_hertz_scene.py <lmp> <plugin dir> <potentials dir>
+usage: test_contact_mechanics.py <lmp> <plugin dir> <potentials dir>
 
 Physics checks (against Hertz's closed forms, Johnson 1985, sec. 4.2, for the load the
 faces' pressures carry, Hertz's pressure averaged over each particle's face cell; measured
@@ -16,6 +16,11 @@ here on the line: +0.05 %, +1.4 %, 1.2 %; on the point: +2.6 %, -1.8 %, 3.5 %):
 Tabor's hardness (the sphere into elastic-perfectly plastic iron at m 4, b/R 0.17, fully
 plastic): the mean pressure over the touching sites between 2.8 and 3.2 sigma_y (Tabor's
 fully plastic 2.8-3; measured 3.05 here, 2.76 at m 3, 3.04 at m 6).
+The flat-on-flat shear (examples/contact-mechanics/in.shear, a 0.5 um over 8.5 um, 1 rank):
+the strip's stiffness within 3 % of G / H (measured +1.7 %), the slip onset and the plateau
+within 1 % of tau (+0.2 %, -0.2 %), and the slip heat within 1 % of tau A times the slip
+(+0.2 %).  (Onset, plateau and heat follow from the law's area share for faces in register:
+they check that the full scene obeys it; the stiffness is the SPH solid's.)
 """
 import os
 import sys
@@ -24,7 +29,7 @@ import tempfile
 import numpy as np
 
 from scene_run import Checks, run_input
-from tribo_sph import hertz
+from tribo_sph import hertz, shear
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SCRIPT = os.path.join(HERE, "..", "examples", "contact-mechanics", "in.hertz")
@@ -81,4 +86,24 @@ hertz_checks("line", ["-var", "m", "3"], 0.02, 0.03, 0.03)
 hertz_checks("point", ["-var", "dim", "3", "-var", "m", "3", "-var", "L", "8", "-var", "hl", "4",
                        "-var", "hu", "3"], 0.04, 0.03, 0.05)
 tabor_check()
+
+
+def shear_check():
+    script = os.path.join(HERE, "..", "examples", "contact-mechanics", "in.shear")
+    with tempfile.TemporaryDirectory() as out:
+        r = run_input(lmp, plugindir, potentials, script, out, ["-var", "a", "0.5"])
+        check("shear: the run ends", r.returncode == 0, r.stderr[-1000:])
+        if r.returncode != 0:
+            return
+        s = shear.analyze(out)
+        check("shear: stiffness within 3 % of G / H", abs(s["stiffness"] - 1.0) < 0.03,
+              f"{s['stiffness']:.4f}")
+        check("shear: slips at tau (1 %)", abs(s["onset"] - 1.0) < 0.01, f"{s['onset']:.4f}")
+        check("shear: slides at tau (1 %)", abs(s["plateau"] - 1.0) < 0.01,
+              f"{s['plateau']:.4f} +- {s['plateau_spread']:.4f}")
+        check("shear: slip heat = tau A slip (1 %)", abs(s["heat"] - 1.0) < 0.01,
+              f"{s['heat']:.4f}")
+
+
+shear_check()
 check.finish()
