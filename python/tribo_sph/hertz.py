@@ -60,13 +60,18 @@ def parameters(log):
     raise ValueError(f"{log}: no 'hertz:' line (is it a log of in.hertz?)")
 
 
-def read_face(path):
-    """x, y and pressure of the touching face's atoms from write_dump's hertz.dump."""
+def read_atoms(path):
+    """The column names and the rows of the one snapshot of a write_dump custom file."""
     with open(path) as fh:
         lines = fh.readlines()
     start = next(k for k, ln in enumerate(lines) if ln.startswith("ITEM: ATOMS"))
     cols = lines[start].split()[2:]
-    data = np.array([[float(v) for v in ln.split()] for ln in lines[start + 1:]])
+    return cols, np.array([[float(v) for v in ln.split()] for ln in lines[start + 1:]])
+
+
+def read_face(path):
+    """x, y and pressure of the touching face's atoms from write_dump's hertz.dump."""
+    cols, data = read_atoms(path)
     if data.size == 0:
         raise ValueError(f"{path}: no touching atoms")
     return (data[:, cols.index("x")], data[:, cols.index("y")],

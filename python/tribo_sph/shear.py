@@ -26,6 +26,8 @@ import sys
 
 import numpy as np
 
+from .hertz import read_atoms
+
 COLUMNS = ("step", "u", "stress", "qslip", "power", "slipping", "touching")
 
 
@@ -71,11 +73,7 @@ def analyze(rundir):
 
 def gap_spread(dump, a, lower_types=(1, 2)):
     """(max - min) / mean of the gap strains of the lower body's interior layers."""
-    with open(dump) as fh:
-        lines = fh.readlines()
-    start = next(k for k, ln in enumerate(lines) if ln.startswith("ITEM: ATOMS"))
-    cols = lines[start].split()[2:]
-    d = np.array([[float(v) for v in ln.split()] for ln in lines[start + 1:]])
+    cols, d = read_atoms(dump)
     typ, z, ux = d[:, cols.index("type")], d[:, cols.index("z")], d[:, cols.index("c_dsp[1]")]
     lower = np.isin(typ.astype(int), lower_types)
     layer = np.round(z[lower] / a).astype(int)
