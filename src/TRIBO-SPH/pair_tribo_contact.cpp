@@ -268,7 +268,8 @@ void PairTriboContact::init_style()
   fix_history->pair = this;
   if (!modify->get_fix_by_id(ATOM_ID))
     error->all(FLERR, "Pair style tribo/contact: its per-atom fix {} (d_tribo_qslip, "
-                      "d_tribo_ncontact, d_tribo_pcontact) was deleted; define the pair style again", ATOM_ID);
+                      "d_tribo_ncontact, d_tribo_pcontact) was deleted; define the pair style "
+                      "again", ATOM_ID);
   find_atom_props();
 }
 
