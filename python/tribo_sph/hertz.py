@@ -30,10 +30,12 @@ the load F that the faces' pressures carry:
 With a plastic layer (the scene's yield > 0: Tabor's hardness) it gives the mean pressure
 over the touching sites, p_m = F / (n a^2) (the line: F / (n_columns a)), over the yield
 stress: the fully plastic indentation of a sphere gives about 2.8-3 (Tabor, The Hardness of
-Metals, Oxford 1951), where the load has become F = H pi b^2 with b^2 about 2 R delta.
+Metals, Oxford 1951).
 
 Command line:  python3 -m tribo_sph.hertz RUNDIR [RUNDIR ...]   (one line per run)
 """
+
+USAGE = "usage: python3 -m tribo_sph.hertz RUNDIR [RUNDIR ...]"
 
 import math
 import os
@@ -105,6 +107,16 @@ def hertz_profile(b, p0):
     return lambda r: p0 * np.sqrt(np.clip(1.0 - (r / b) ** 2, 0.0, None))
 
 
+def scores(measured, hertz, r2, axis, factor, near):
+    """The comparison of measured cell pressures with Hertz's on the same sites: the ratio of
+    the half-widths from the second moments, sqrt(factor <r^2>) (factor 4 on the line, 5/2
+    on the disc), the ratio of the pressures at the axis' site, and the rms difference over
+    the sites near, unnormalised."""
+    moment = lambda q: math.sqrt(factor * (q * r2).sum() / q.sum())
+    return (moment(measured) / moment(hertz), measured[axis] / hertz[axis],
+            math.sqrt(np.mean((measured[near] - hertz[near]) ** 2)))
+
+
 def compare(x, y, p, par):
     """The measured contact against Hertz's for the load its pressures carry."""
     if par["dim"] == 3:
@@ -114,22 +126,19 @@ def compare(x, y, p, par):
     xr = np.round((x - par["x_axis"]) / a).astype(int)
     cols = np.unique(xr)
     pcol = np.array([p[xr == c].mean() for c in cols])
-    xcol = cols * a
     force = pcol.sum() * a     # per length: sum of p a^2 over the atoms of one row, / a
     b, p0 = hertz_line(force, par["R"], par["Estar"])
     # the measured and Hertz's cell pressures over the touching columns, those Hertz loads
-    # and one column beyond on each side (pressure 0)
+    # and one column beyond on each side (pressure 0): every site is near the contact
     half = int(math.ceil(b / a))
     lo, hi = min(cols.min(), -half) - 1, max(cols.max(), half) + 1
     xs = np.arange(lo, hi + 1) * a
     ps = np.zeros(xs.size)
     ps[cols - lo] = pcol
     ph = cell_mean(hertz_profile(b, p0), xs, a, 2)
-    moment = lambda q: 2.0 * math.sqrt((q * xs ** 2).sum() / q.sum())
-    peak = ps[-lo]
-    rms = math.sqrt(np.mean((ps - ph) ** 2)) / p0
-    return {"F": force, "b": b, "p0": p0, "b_moment": moment(ps) * b / moment(ph),
-            "peak": peak * p0 / ph[-lo], "profile_rms": rms,
+    width, peak, rms = scores(ps, ph, xs ** 2, -lo, 4.0, np.ones(xs.size, dtype=bool))
+    return {"F": force, "b": b, "p0": p0, "b_moment": width * b, "peak": peak * p0,
+            "profile_rms": rms / p0,
             "b_counted": 0.5 * cols.size * a, "columns": int(cols.size),
             "b_over_a": b / a}
 
@@ -154,12 +163,9 @@ def compare_point(x, y, p, par):
     near = loaded.copy()
     for di, dj in ((1, 0), (-1, 0), (0, 1), (0, -1)):
         near |= np.roll(np.roll(loaded, di, 0), dj, 1)
-    r2 = (gi * gi + gj * gj) * a * a
-    moment = lambda q: math.sqrt(2.5 * (q * r2).sum() / q.sum())
-    peak = grid[-lo, -lo] * p0 / ph[-lo, -lo]
-    rms = math.sqrt(np.mean((grid[near] - ph[near]) ** 2)) / p0
-    return {"F": force, "b": b, "p0": p0, "b_moment": moment(grid) * b / moment(ph),
-            "peak": peak, "profile_rms": rms,
+    width, peak, rms = scores(grid, ph, (gi * gi + gj * gj) * a * a, (-lo, -lo), 2.5, near)
+    return {"F": force, "b": b, "p0": p0, "b_moment": width * b, "peak": peak * p0,
+            "profile_rms": rms / p0,
             "b_counted": math.sqrt(p.size / math.pi) * a, "columns": int(p.size),
             "b_over_a": b / a}
 
@@ -179,7 +185,7 @@ def analyze(rundir):
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
     if not argv:
-        print(__doc__.strip().splitlines()[-1])
+        print(USAGE)
         return 2
     print("run  b/a  F(nN/um)  b_moment/b-1  peak/p0-1  profile_rms/p0  b_counted/b-1  "
           "[plastic: b_counted/R  p_mean/sigma_y]")
