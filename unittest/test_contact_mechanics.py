@@ -13,6 +13,8 @@ here on the line: +0.05 %, +1.4 %, 1.2 %; on the point: +2.6 %, -1.8 %, 3.5 %):
 - static equilibrium: the load per length from the layer's face pressures (d_tribo_pcontact)
   against the force on the cylinder's top within 0.1 %, and the load steady (its change over
   the last tenth of the run below 0.1 %): the comparison is at rest, not in a transient.
+Bookkeeping (plumbing, not physics): the dump's pressures sum to the faces' load of
+hertz.dat (the same per-atom property read two ways, to 1e-9).
 Tabor's hardness (the sphere into elastic-perfectly plastic iron at m 4, b/R 0.17, fully
 plastic): the mean pressure over the touching sites between 2.8 and 3.2 sigma_y (Tabor's
 fully plastic 2.8-3; measured 3.05 here, 2.76 at m 3, 3.04 at m 6).
