@@ -23,6 +23,8 @@ the strip's stiffness within 3 % of G / H (measured +1.7 %), the slip onset and 
 within 1 % of tau (+0.2 %, -0.2 %), and the slip heat within 1 % of tau A times the slip
 (+0.2 %).  (Onset, plateau and heat follow from the law's area share for faces in register:
 they check that the full scene obeys it; the stiffness is the SPH solid's.)
+Bad input: in.hertz -var dim 4 and in.shear -var interface glue end with a non-zero status
+and a line naming the variable.
 """
 import os
 import sys
@@ -108,4 +110,19 @@ def shear_check():
 
 
 shear_check()
+
+
+def refusals():
+    # the inputs refuse what they cannot run, with a line naming the variable
+    shear_in = os.path.join(HERE, "..", "examples", "contact-mechanics", "in.shear")
+    for script, var, text in ((SCRIPT, ["-var", "dim", "4"], "dim must be 2"),
+                              (shear_in, ["-var", "interface", "glue"], "interface must be")):
+        with tempfile.TemporaryDirectory() as out:
+            r = run_input(lmp, plugindir, potentials, script, out, var)
+            log = open(os.path.join(out, "log.lammps")).read()
+            check(f"{os.path.basename(script)} {' '.join(var[1:])}: refused",
+                  r.returncode != 0 and text in log, f"rc {r.returncode}")
+
+
+refusals()
 check.finish()
