@@ -145,6 +145,29 @@ inline double advance_stick(double *xi, const double *n, double nsq, const doubl
   return std::sqrt(len2);
 }
 
+// the return of the trial stick displacement xi to |xi| <= xmax.  With update xi is returned
+// (scale 1: the force follows the returned xi); without, xi is left and the force capped
+// (scale xmax / |xi|).  trial is |xi| before the return
+struct StickReturn {
+  bool slip;
+  double trial, scale;
+};
+
+inline StickReturn return_stick(double *xi, double xmax, bool update)
+{
+  StickReturn r{false, 0.0, 1.0};
+  const double trial2 = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2];
+  if (!(trial2 > xmax * xmax)) return r;
+  r.slip = true;
+  r.trial = std::sqrt(trial2);
+  r.scale = xmax / r.trial;
+  if (update) {
+    for (int a = 0; a < 3; a++) xi[a] *= r.scale;
+    r.scale = 1.0;
+  }
+  return r;
+}
+
 struct ContactForce {
   double f[3];      // the force on atom i
   double normal;    // kn (d - r), the pair's normal load (force; < 0 in tension)
@@ -161,19 +184,11 @@ inline ContactForce contact_force(const double *dx, double rsq, const double *du
   c.normal = kn * (d - r);
   const double fn = c.normal / r;
   const double len_old = update ? advance_stick(xi, dx, rsq, du) : 0.0;
-  const double trial2 = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2];
   const double xmax = fmax / kt;
-  double scale = 1.0;
-  if (trial2 > xmax * xmax) {
-    c.slip = true;
-    const double trial = std::sqrt(trial2);
-    scale = xmax / trial;
-    if (update) {
-      c.heat = 0.5 * kt * (len_old + xmax) * (trial - xmax);
-      for (int a = 0; a < 3; a++) xi[a] *= scale;
-      scale = 1.0;
-    }
-  }
+  const auto ret = return_stick(xi, xmax, update);
+  c.slip = ret.slip;
+  if (ret.slip && update) c.heat = 0.5 * kt * (len_old + xmax) * (ret.trial - xmax);
+  const double scale = ret.scale;
   // (after a setup's cap the spring stores more than it pushes with: the next step's return
   // books the excess as heat)
   const double stored2 = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2];
@@ -242,14 +257,6 @@ struct FaceGeometry {
   bool fallback;     // the line of centres stood in for the bodies' normals
 };
 
-// the overlap of two faces of side s whose centres are dx apart, in the plane normal to axis
-inline double face_overlap(const double *dx, int axis, double side)
-{
-  const double lu = side - std::fabs(dx[(axis + 1) % 3]);
-  const double lv = side - std::fabs(dx[(axis + 2) % 3]);
-  return (lu > 0.0 && lv > 0.0) ? lu * lv : 0.0;
-}
-
 // the overlap and its gradient on the axis of g (set), for the pair dx
 inline void face_overlap_on_axis(const double *dx, double side, FaceGeometry &g)
 {
@@ -261,6 +268,14 @@ inline void face_overlap_on_axis(const double *dx, double side, FaceGeometry &g)
     g.dov[u] = dx[u] > 0.0 ? -lv : (dx[u] < 0.0 ? lv : 0.0);
     g.dov[v] = dx[v] > 0.0 ? -lu : (dx[v] < 0.0 ? lu : 0.0);
   }
+}
+
+// the overlap of two faces of side s whose centres are dx apart, in the plane normal to axis
+inline double face_overlap(const double *dx, int axis, double side)
+{
+  FaceGeometry g{{0.0, 0.0, 0.0}, 0.0, 0.0, {0.0, 0.0, 0.0}, axis, false};
+  face_overlap_on_axis(dx, side, g);
+  return g.overlap;
 }
 
 // the face law on the particles' lattice cells (normal cells): the pair's normal is the
@@ -356,19 +371,12 @@ inline ContactForce face_contact_force(const FaceGeometry &g, double overlap_old
   const double s = d - g.gap;
   c.normal = cn * g.overlap * s;
   const double len_old = update ? advance_stick(xi, m, 1.0, du) : 0.0;
-  const double trial2 = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2];
   const double xmax = tau / ct;
-  double scale = 1.0;
-  if (trial2 > xmax * xmax) {
-    c.slip = true;
-    const double trial = std::sqrt(trial2);
-    scale = xmax / trial;
-    if (update) {
-      c.heat = 0.5 * ct * (overlap_old * len_old + g.overlap * xmax) * (trial - xmax);
-      for (int a = 0; a < 3; a++) xi[a] *= scale;
-      scale = 1.0;
-    }
-  }
+  const auto ret = return_stick(xi, xmax, update);
+  c.slip = ret.slip;
+  if (ret.slip && update)
+    c.heat = 0.5 * ct * (overlap_old * len_old + g.overlap * xmax) * (ret.trial - xmax);
+  const double scale = ret.scale;
   const double stored2 = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2];
   const double pushed2 = scale * scale * stored2;
   const double density = 0.5 * (cn * s * s + ct * pushed2);
