@@ -125,13 +125,13 @@ add_test(NAME test_plugin_mismatch COMMAND test_plugin --gtest_filter=PluginMism
 set_tests_properties(test_plugin_mismatch PROPERTIES ENVIRONMENT "${TEST_ENV}"
                      ENVIRONMENT_MODIFICATION "${TEST_ENV_MOD}" LABELS cpp
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-add_tribo_test(test_pair_tribo_sph RANKS 1 2 SOURCES test_pair_tribo_sph.cpp)
-add_tribo_test(test_fix_tribo_sph RANKS 1 2 SOURCES test_fix_tribo_sph.cpp)
-add_tribo_test(test_fix_tribo_heat RANKS 1 2 SOURCES test_fix_tribo_heat.cpp)
+add_tribo_test(test_pair_tribo_sph RANKS 1 2 4 SOURCES test_pair_tribo_sph.cpp)
+add_tribo_test(test_fix_tribo_sph RANKS 1 2 4 SOURCES test_fix_tribo_sph.cpp)
+add_tribo_test(test_fix_tribo_heat RANKS 1 2 4 SOURCES test_fix_tribo_heat.cpp)
 add_tribo_test(test_bad_input SOURCES test_bad_input.cpp)
 add_tribo_test(test_hostile_input RANKS 1 2 SOURCES test_hostile_input.cpp)
 add_tribo_test(test_second_law RANKS 1 2 SOURCES test_second_law.cpp)
-add_tribo_test(test_pair_tribo_contact RANKS 1 2 SOURCES test_pair_tribo_contact.cpp)
+add_tribo_test(test_pair_tribo_contact RANKS 1 2 4 8 SOURCES test_pair_tribo_contact.cpp)
 add_tribo_test(test_fix_tribo_source RANKS 1 2 SOURCES test_fix_tribo_source.cpp)
 add_tribo_test(test_correction RANKS 1 2 SOURCES test_correction.cpp)
 add_tribo_test(test_defects RANKS 1 2 SOURCES test_defects.cpp
@@ -143,9 +143,11 @@ add_tribo_test(test_plasticity RANKS 1 2 SOURCES test_plasticity.cpp
                ${CMAKE_SOURCE_DIR}/src/TRIBO-SPH/tribo_table_reader.cpp)
 
 # one ctest per YAML file; regenerate a file's references with: test_yaml_styles -g file.yaml
+# (on 4 and 8 ranks too, oversubscribed: subdomains with a few atoms, or none, and ghosts of
+# ghosts' owners; the pair, the contact, the hub and the heat decomposed as a cluster would)
 file(GLOB STYLE_YAMLS ${CMAKE_CURRENT_SOURCE_DIR}/force-styles/*.yaml)
 foreach(y ${STYLE_YAMLS})
-  add_tribo_test(test_yaml_styles OWNMAIN RANKS 1 2 SOURCES test_yaml_styles.cpp ARGS ${y})
+  add_tribo_test(test_yaml_styles OWNMAIN RANKS 1 2 4 8 SOURCES test_yaml_styles.cpp ARGS ${y})
 endforeach()
 add_tribo_test(test_tribology RANKS 1 2 SOURCES test_tribology.cpp)
 
@@ -241,6 +243,8 @@ add_scene_test(test_scene_rigid 900)
 add_scene_test(test_contact_quick 600)
 # the friction-rough scene, quick variant, at two loads on 2 ranks (about 30 s here)
 add_scene_test(test_rough_quick 600)
+# the friction-rough scene on 4 and 8 ranks (and balance shift) against 1 rank, to 1e-10 (20 s)
+add_scene_test(test_rough_ranks 600)
 # Hertz's line and point contact, Tabor's hardness and a flat-on-flat shear through pair
 # tribo/contact and SPH solids, on 2 ranks (about 70 s)
 add_scene_test(test_contact_mechanics 300)
