@@ -422,7 +422,7 @@ TEST_F(PairContact, NormalForceByHand)
 // A 1: an adhesive junction of strength S = 2 holds in tension, kn (d - r), up to r = 1.02
 // and breaks there, with the heat of adhesion_release by hand (its tension at the step's
 // start less the trapezoidal work of its force); the contact pressures go negative with the
-// tension.  Without adhesion the force ends at d and no heat is booked; atoms that come
+// tension, and compute pair tribo/contact's elements 13 and 14 count it.  Without adhesion the force ends at d and no heat is booked; atoms that come
 // within d + S A / kn without having touched feel nothing (a junction forms only at r < d)
 TEST_F(PairContact, AnAdhesiveJunctionPulledApartByHand)
 {
@@ -447,6 +447,9 @@ TEST_F(PairContact, AnAdhesiveJunctionPulledApartByHand)
       ASSERT_NEAR(force_of(1)[2], -want, 1e-12);
       ASSERT_NEAR(atom_value("tribo_pcontact", 2), want, 1e-12) << "the pressure, A = 1";
       ASSERT_NEAR(pvec(0) * 0.01, heat, 1e-15) << "S " << strength << " step " << n;
+      // compute pair elements 13 and 14: the junctions' tension and their number
+      ASSERT_NEAR(pvec(12), want < 0.0 ? -want : 0.0, 1e-12) << "S " << strength << " step " << n;
+      ASSERT_EQ(pvec(13), want < 0.0 ? 1.0 : 0.0) << "S " << strength << " step " << n;
       zlast = z;
     }
     EXPECT_EQ(broke, 1);

@@ -94,8 +94,9 @@ PairTriboContact::PairTriboContact(LAMMPS *lmp) :
   // pairs, [4] pairs at the junction strength, [5-7] the force of the touching pairs on the
   // atoms of the higher type along the line of centres (x, y, z), [8-10] the rest of it,
   // the junctions' (tangential) part: what carries the friction, [11] the contact area of
-  // the touching pairs, [12] touching pairs whose normal fell back to the line of centres
-  nextra = 6 + 2 * NSPLIT;
+  // the touching pairs, [12] touching pairs whose normal fell back to the line of centres,
+  // [13] the tension the adhesive junctions carry (their pull, >= 0), [14] their number
+  nextra = 8 + 2 * NSPLIT;
   pvector = new double[nextra];
   single_extra = 0;
 }
@@ -493,6 +494,8 @@ void PairTriboContact::compute(int eflag, int vflag)
   for (int k = 0; k < 2 * NSPLIT; k++) pvector[4 + k] = mine[3 + k];
   pvector[4 + 2 * NSPLIT] = mine[3 + 2 * NSPLIT];
   pvector[5 + 2 * NSPLIT] = mine[4 + 2 * NSPLIT];
+  pvector[6 + 2 * NSPLIT] = mine[5 + 2 * NSPLIT];
+  pvector[7 + 2 * NSPLIT] = mine[6 + 2 * NSPLIT];
 }
 
 /* ----------------------------------------------------------------------
@@ -541,6 +544,7 @@ void PairTriboContact::eval(double *sums)
     return TriboSPH::yield_stress(tm.yield, epsp[i], epsr[i], t, tm.tref) * inv_sqrt3;
   };
   double power = 0.0, touching = 0.0, slipping = 0.0, contact_area = 0.0, fell_back = 0.0;
+  double tension = 0.0, tense = 0.0;
   double normal[NSPLIT] = {}, junction[NSPLIT] = {};
 
   for (int ii = 0; ii < inum; ii++) {
@@ -653,6 +657,11 @@ void PairTriboContact::eval(double *sums)
           }
         }
         if (c.slip) slipping += share;
+        // (only an adhesive junction beyond d pulls: c.normal = kn (d - r) < 0)
+        if (ADH && c.normal < 0.0) {
+          tension -= share * c.normal;
+          tense += share;
+        }
         if (EVFLAG)
           ev_tally_xyz(i, j, nlocal, NEWTON, c.energy, 0.0, c.f[0], c.f[1], c.f[2], dx[0], dx[1],
                        dx[2]);
@@ -697,6 +706,8 @@ void PairTriboContact::eval(double *sums)
   }
   sums[3 + 2 * NSPLIT] += contact_area;
   sums[4 + 2 * NSPLIT] += fell_back;
+  sums[5 + 2 * NSPLIT] += tension;
+  sums[6 + 2 * NSPLIT] += tense;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -57,8 +57,9 @@ class PairTriboContact : public Pair, public TriboSPH::HubClient {
   static constexpr int AUTO = -1;    // a stiffness from the material, tau from the yield stress
   static constexpr int NSPLIT = 3;   // the components of each part of the force split
   // what one pass adds up: slip heat power, touching and slipping pairs, the force split,
-  // the contact area, the pairs whose normal fell back
-  static constexpr int NSUMS = 5 + 2 * NSPLIT;
+  // the contact area, the pairs whose normal fell back, the adhesive junctions' tension and
+  // their number
+  static constexpr int NSUMS = 7 + 2 * NSPLIT;
   // the pair's normal: the line of centres, or the bodies' surface normals (the face law)
   enum { NORMAL_CENTRES = 0, NORMAL_SURFACE = 1, NORMAL_CELLS = 2 };
   static constexpr int RESTART_NORMAL = 16;    // restart's settings word: conduction + 16 normal
