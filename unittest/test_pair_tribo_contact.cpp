@@ -891,6 +891,42 @@ TEST_F(ContactHistory, SurvivesNeighbourRebuilds)
   EXPECT_NEAR(pvec(1), heat, 1e-12 * heat);
 }
 
+// the same with a restart file written between runs that long after the last rebuild of the
+// neighbour list (a skin that lasts the whole run) that atoms have crossed the periodic
+// boundary since: fix neigh/history's own write_restart copies the history from that list
+// after write_restart has wrapped the atoms and built their ghosts anew, so that pairs took
+// other pairs' history (before FixNeighHistoryTribo the resumed run's slip heat was off by
+// 4e-4 on 1 rank and 9e-4 on 2); with a rebuild at every step, too
+TEST_F(ContactHistory, SurvivesARestartWrittenLongAfterARebuild)
+{
+  for (const std::string every : {"100000", "1"}) {
+    // the slider moves 1.2 along x in 300 steps, within the skin, and crosses the boundary
+    const std::vector<std::string> neigh = {"neighbor 1.6 bin",
+                                            "neigh_modify every " + every + " delay 0 check no"};
+    const std::string drive = "fix m slider move linear 0.4 0.0 0.0";
+    scene(neigh);
+    cmds({"unfix m", drive, "run 300 post no"});
+    const auto straight = forces();
+    const double heat = pvec(1);
+    close();
+    open();
+    scene(neigh);
+    cmds({"unfix m", drive, "run 150 post no", "write_restart contact_history.restart"});
+    close();
+    open();
+    cmds({"read_restart contact_history.restart", "group slider type 2",
+          "pair_coeff 1 2 tribo/contact 1.2 1.0 kn 100 kt 40 tau 0.3", "pair_coeff 1 1 none",
+          "pair_coeff 2 2 none"});
+    cmds(neigh);
+    cmds({drive, "compute p all pair tribo/contact", "run 150 post no"});
+    EXPECT_GT(heat, 0.0) << "the contacts slipped";
+    EXPECT_LT(worst(straight, forces()), 1e-13 * largest(straight)) << "every " << every;
+    EXPECT_NEAR(pvec(1), heat, 1e-12 * heat) << "every " << every;
+    close();
+    open();
+  }
+}
+
 TEST_F(ContactHistory, SurvivesARestartBitForBit)
 {
   scene({"neigh_modify every 1 delay 0 check yes"});

@@ -343,7 +343,7 @@ void PairTriboContact::init_style()
   Fix *placed = modify->get_fix_by_id(HISTORY_ID);
   if (!placed && modify->get_fix_by_id(dummy_id()))
     placed = modify->replace_fix(dummy_id().c_str(),
-                                 fmt::format("{} all NEIGH_HISTORY {}", HISTORY_ID, NHISTORY), 1);
+                                 fmt::format("{} all NEIGH_HISTORY/TRIBO {}", HISTORY_ID, NHISTORY), 1);
   if (!placed)
     error->all(FLERR, "Pair style tribo/contact: its history fix {} was deleted (unfix), and "
                       "with it the stick displacements of the contacts; define the pair style "

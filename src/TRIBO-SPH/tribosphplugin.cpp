@@ -14,6 +14,7 @@
 
 #include "compute_tribo_friction.h"
 #include "compute_tribo_temp.h"
+#include "fix_neigh_history_tribo.h"
 #include "fix_tribo_damp.h"
 #include "fix_tribo_source.h"
 #include "fix_tribo_heat.h"
@@ -156,6 +157,8 @@ extern "C" void lammpsplugin_init(void *lmpptr, void *handle, void *regfunc)
       (void *) &fix_creator<FixTriboPT>);
   add("fix", "tribo/damp", "dissipation -m gamma (v - V_dis)", (void *) &fix_creator<FixTriboDamp>);
   add("fix", "tribo/source", "a heat source moving over a surface", (void *) &fix_creator<FixTriboSource>);
+  add("fix", "NEIGH_HISTORY/TRIBO", "the contact history of pair tribo/contact (internal)",
+      (void *) &fix_creator<FixNeighHistoryTribo>);
   add("compute", "tribo/friction", "friction coefficient from spring and interface forces",
       (void *) &compute_creator<ComputeTriboFriction>);
   add("compute", "tribo/temp", "mean temperature of a list of groups",
