@@ -245,6 +245,8 @@ add_scene_test(test_contact_quick 600)
 add_scene_test(test_rough_quick 600)
 # the friction-rough scene on 4 and 8 ranks (and balance shift) against 1 rank, to 1e-10 (20 s)
 add_scene_test(test_rough_ranks 600)
+# the friction-rough slide in three jobs chained over restart files against one run (10 s)
+add_scene_test(test_rough_restart 600)
 # Hertz's line and point contact, Tabor's hardness and a flat-on-flat shear through pair
 # tribo/contact and SPH solids, on 2 ranks (about 70 s)
 add_scene_test(test_contact_mechanics 300)
