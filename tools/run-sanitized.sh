@@ -20,6 +20,6 @@ fi
 # double the build under the sanitizers for code that the other tests run anyway
 mapfile -t tests < <(ctest --test-dir "$build" -N -L cpp | sed -n 's/^ *Test *#[0-9]*: //p' | grep -v '^test_plugin')
 mapfile -t targets < <(printf '%s\n' "${tests[@]}" | sed -e 's/^test_yaml_styles_.*/test_yaml_styles/' \
-                         -e 's/_np2$//' -e 's/_omp$//' -e 's/_scalar$//' | sort -u)
+                         -e 's/_np[0-9]*$//' -e 's/_omp$//' -e 's/_scalar$//' | sort -u)
 cmake --build "$build" -j "${TRIBO_SPH_JOBS:-$(nproc)}" --target tribosphplugin tribosph_scalar "${targets[@]}"
 ctest --test-dir "$build" -L cpp -E '^test_plugin' --output-on-failure "$@"
