@@ -31,6 +31,7 @@
 #include "comm.h"
 #include "domain.h"
 #include "fix.h"
+#include "fix_neigh_history.h"
 #include "force.h"
 #include "input.h"
 #include "modify.h"
@@ -39,6 +40,7 @@
 #include "update.h"
 #include "variable.h"
 
+#include <typeinfo>
 #include <cmath>
 #include <map>
 #include <random>
@@ -919,6 +921,12 @@ TEST_F(ContactHistory, SurvivesARestartWrittenLongAfterARebuild)
           "pair_coeff 2 2 none"});
     cmds(neigh);
     cmds({drive, "compute p all pair tribo/contact", "run 150 post no"});
+    // the history fix is the plugin's FixNeighHistoryTribo (fix NEIGH_HISTORY/TRIBO), not
+    // LAMMPS's own class, under fix neigh/history's style name
+    auto *history = lmp->modify->get_fix_by_id("TRIBO_CONTACT_HISTORY");
+    ASSERT_NE(dynamic_cast<LAMMPS_NS::FixNeighHistory *>(history), nullptr);
+    EXPECT_TRUE(typeid(*history) != typeid(LAMMPS_NS::FixNeighHistory));
+    EXPECT_STREQ(history->style, "NEIGH_HISTORY");
     EXPECT_GT(heat, 0.0) << "the contacts slipped";
     EXPECT_LT(worst(straight, forces()), 1e-13 * largest(straight)) << "every " << every;
     EXPECT_NEAR(pvec(1), heat, 1e-12 * heat) << "every " << every;
