@@ -1189,4 +1189,14 @@ TEST_F(ContactBadInput, HistoryFixDeleted)
   EXPECT_LMP_ERROR(cmd("run 0"), "its history fix TRIBO_CONTACT_HISTORY was deleted");
 }
 
+// the history fix defined by hand has no pair: an error, not a crash
+TEST_F(ContactBadInput, HistoryFixByHand)
+{
+  box();
+  cmds({"pair_style tribo/contact", "pair_coeff * * 1.0 1.0 kn 1 kt 1 tau 1",
+        "fix own all NEIGH_HISTORY/TRIBO 7"});
+  EXPECT_LMP_ERROR(cmd("run 0"), "Fix own NEIGH_HISTORY/TRIBO is the history of pair style "
+                                 "tribo/contact");
+}
+
 }    // namespace

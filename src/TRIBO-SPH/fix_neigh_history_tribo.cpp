@@ -6,6 +6,7 @@
 #include "fix_neigh_history_tribo.h"
 
 #include "comm.h"
+#include "error.h"
 #include "update.h"
 #include "utils.h"
 
@@ -17,6 +18,19 @@ FixNeighHistoryTribo::FixNeighHistoryTribo(LAMMPS *lmp, int narg, char **arg) :
   // (Modify matches a restart file's per-atom data by ID and style, after this constructor)
   delete[] style;
   style = utils::strdup("NEIGH_HISTORY");
+}
+
+/* ----------------------------------------------------------------------
+   a fix of this style defined by hand has no pair to keep the history of (the base class
+   would then read its neighbour list through a null pointer)
+------------------------------------------------------------------------- */
+
+void FixNeighHistoryTribo::init()
+{
+  if (!pair)
+    error->all(FLERR, "Fix {} NEIGH_HISTORY/TRIBO is the history of pair style tribo/contact, "
+                      "which creates it; do not define it (unfix {})", id, id);
+  FixNeighHistory::init();
 }
 
 /* ----------------------------------------------------------------------

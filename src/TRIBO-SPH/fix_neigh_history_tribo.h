@@ -25,6 +25,7 @@ namespace LAMMPS_NS {
 class FixNeighHistoryTribo : public FixNeighHistory {
  public:
   FixNeighHistoryTribo(class LAMMPS *, int, char **);
+  void init() override;
   void write_restart(FILE *) override;
 };
 
