@@ -85,6 +85,20 @@ if(TRIBO_SPH_OPENMP)
   list(APPEND TRIBO_SPH_SOURCES ${_omp_sources})
 endif()
 
+# fix tribo/halfspace transforms its grid with FFTW3 (Debian: libfftw3-dev); without it the
+# fix is not built and the plugin registers the other styles
+find_path(FFTW3_INCLUDE_DIR fftw3.h)
+find_library(FFTW3_LIBRARY fftw3)
+if(FFTW3_INCLUDE_DIR AND FFTW3_LIBRARY)
+  set(TRIBO_SPH_FFTW ON)
+  message(STATUS "TRIBO-SPH: FFTW3 found (${FFTW3_LIBRARY}): fix tribo/halfspace is built")
+else()
+  set(TRIBO_SPH_FFTW OFF)
+  list(REMOVE_ITEM TRIBO_SPH_SOURCES ${CMAKE_SOURCE_DIR}/src/TRIBO-SPH/fix_tribo_halfspace.cpp)
+  message(WARNING "TRIBO-SPH: FFTW3 (fftw3.h, libfftw3) not found: fix tribo/halfspace is not "
+                  "built. Install it (Debian: libfftw3-dev) for that style")
+endif()
+
 include(CheckCXXCompilerFlag)
 set(TRIBO_SPH_SIMD_FLAGS "")
 check_cxx_compiler_flag(-fopenmp-simd TRIBO_SPH_HAS_OPENMP_SIMD)
@@ -163,6 +177,11 @@ function(add_tribosph_plugin target outname)
     target_compile_definitions(${target} PRIVATE TRIBO_SPH_OPENMP)
   endif()
   target_link_libraries(${target} PRIVATE lammps_headers)
+  if(TRIBO_SPH_FFTW)
+    target_include_directories(${target} PRIVATE ${FFTW3_INCLUDE_DIR})
+    target_link_libraries(${target} PRIVATE ${FFTW3_LIBRARY})
+    target_compile_definitions(${target} PRIVATE TRIBO_SPH_FFTW)
+  endif()
   target_compile_options(${target} PRIVATE -Wall -Wextra ${TRIBO_SPH_SIMD_FLAGS})
   set_target_properties(${target} PROPERTIES PREFIX "" SUFFIX ".so" OUTPUT_NAME ${outname}
                                              LINK_FLAGS "-rdynamic")

@@ -16,6 +16,9 @@
 #include "compute_tribo_temp.h"
 #include "fix_neigh_history_tribo.h"
 #include "fix_tribo_damp.h"
+#ifdef TRIBO_SPH_FFTW
+#include "fix_tribo_halfspace.h"
+#endif
 #include "fix_tribo_source.h"
 #include "fix_tribo_heat.h"
 #include "fix_tribo_pt.h"
@@ -157,6 +160,10 @@ extern "C" void lammpsplugin_init(void *lmpptr, void *handle, void *regfunc)
       (void *) &fix_creator<FixTriboPT>);
   add("fix", "tribo/damp", "dissipation -m gamma (v - V_dis)", (void *) &fix_creator<FixTriboDamp>);
   add("fix", "tribo/source", "a heat source moving over a surface", (void *) &fix_creator<FixTriboSource>);
+#ifdef TRIBO_SPH_FFTW
+  add("fix", "tribo/halfspace", "an elastic half-space beneath a grid of atoms (FFT Green's function)",
+      (void *) &fix_creator<FixTriboHalfspace>);
+#endif
   add("fix", "NEIGH_HISTORY/TRIBO", "the contact history of pair tribo/contact (internal)",
       (void *) &fix_creator<FixNeighHistoryTribo>);
   add("compute", "tribo/friction", "friction coefficient from spring and interface forces",

@@ -1,0 +1,480 @@
+/* ----------------------------------------------------------------------
+   TRIBO-SPH: smoothed particle hydrodynamics for sliding friction and friction heat.
+   Distributed under the GNU General Public License version 2, like LAMMPS.
+
+   An elastic half-space beneath the atoms of the group: they form a periodic nx x ny grid
+   (the bottom layer of an SPH body), and the half-space's surface Green's function gives
+   their force from their displacements, in Fourier space (the FFT method of Stanley and Kato
+   1997; the coupling of a particle layer to a half-space of Campana and Muser 2006):
+     E = 1/2 (A_c / N) sum_q u(q)^H K(q) u(q),   F_n = -dE/du_n,
+   A_c the area of a grid cell, K(q) in tribo_sph_halfspace.h.
+------------------------------------------------------------------------- */
+
+#include "fix_tribo_halfspace.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "group.h"
+#include "math_const.h"
+#include "memory.h"
+#include "update.h"
+
+#include <fftw3.h>
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+using MathConst::MY_2PI;
+using MathConst::MY_PI;
+
+static constexpr int RESTART_SIZE = 7;
+
+/* ---------------------------------------------------------------------- */
+
+FixTriboHalfspace::FixTriboHalfspace(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), nx(0), ny(0), youngs(0.0), poisson(0.0), shear(0.0), depth(-1.0),
+    tdamp(0.0), cell{0.0, 0.0}, gridlo{0.0, 0.0}, origin{0.0, 0.0}, energy(0.0), fsum_local{0.0, 0.0, 0.0},
+    umean(0.0), ianchor(-1), nmax(0), ilevel_respa(-1), fhs(nullptr),
+    plan_forward(nullptr), plan_backward(nullptr), hub(nullptr)
+{
+  if (narg < 7) utils::missing_cmd_args(FLERR, "fix tribo/halfspace", error);
+  nx = utils::inumeric(FLERR, arg[3], false, lmp);
+  ny = utils::inumeric(FLERR, arg[4], false, lmp);
+  if (nx < 1 || ny < 1)
+    error->all(FLERR, "Fix tribo/halfspace grid {} x {}: both counts must be >= 1 (the atoms "
+                      "of the group along x and along y)", nx, ny);
+  youngs = utils::numeric(FLERR, arg[5], false, lmp);
+  poisson = utils::numeric(FLERR, arg[6], false, lmp);
+  if (!(youngs > 0.0)) error->all(FLERR, "Fix tribo/halfspace E must be > 0, got {}", youngs);
+  if (!(poisson > -1.0 && poisson < 0.5))
+    error->all(FLERR, "Fix tribo/halfspace nu must lie in (-1, 0.5) (0.5, incompressible, has "
+                      "no uniaxial-strain modulus for the mean mode), got {}", poisson);
+  shear = youngs / (2.0 * (1.0 + poisson));
+
+  int iarg = 7;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "depth") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix tribo/halfspace depth", error);
+      depth = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(depth > 0.0)) error->all(FLERR, "Fix tribo/halfspace depth must be > 0, got {}", depth);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "damp") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix tribo/halfspace damp", error);
+      tdamp = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (tdamp < 0.0)
+        error->all(FLERR, "Fix tribo/halfspace damp must be >= 0 (a time; 0: undamped), got {}",
+                   tdamp);
+      iarg += 2;
+    } else
+      error->all(FLERR, "Unknown fix tribo/halfspace keyword '{}'", arg[iarg]);
+  }
+  if ((bigint) nx * ny > MAXSMALLINT / 6)
+    error->all(FLERR, "Fix tribo/halfspace grid {} x {} is too large", nx, ny);
+
+  scalar_flag = 1;
+  vector_flag = 1;
+  size_vector = 6;
+  global_freq = 1;
+  extscalar = 1;
+  extvector = 1;
+  energy_global_flag = 1;
+  peratom_flag = 1;
+  size_peratom_cols = 3;
+  peratom_freq = 1;
+  restart_global = 1;
+  propid = std::string(id) + "_ANCHOR";
+  anchorname = std::string("tribo_hs_anchor_") + id;
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixTriboHalfspace::~FixTriboHalfspace()
+{
+  if (hub) hub->detach(this);
+  destroy_plans();
+  memory->destroy(fhs);
+  if (props.release(lmp, this)) {
+    int flag, cols;
+    const int index = atom->find_custom(anchorname.c_str(), flag, cols);
+    if (index >= 0 && flag == 1 && cols == 4)
+      for (int i = 0; i < atom->nlocal; i++) atom->darray[index][i][3] = 0.0;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the anchors (the atoms' positions where the half-space is unstrained) live in a fix
+   property/atom: they migrate with the atoms and are in restart files
+------------------------------------------------------------------------- */
+
+void FixTriboHalfspace::post_constructor()
+{
+  props.ensure(lmp, "Fix tribo/halfspace", propid, {"d2_" + anchorname + " 4 ghost no"});
+  ianchor = TriboSPH::custom_index(lmp, anchorname.c_str(), 4);
+  double **anchor = atom->darray[ianchor];
+  for (int i = 0; i < atom->nlocal; i++)
+    if ((atom->mask[i] & groupbit) && anchor[i][3] == 0.0) {
+      domain->unmap(atom->x[i], atom->image[i], anchor[i]);
+      anchor[i][3] = 1.0;
+    }
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixTriboHalfspace::setmask()
+{
+  return POST_FORCE | POST_FORCE_RESPA | MIN_POST_FORCE;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixTriboHalfspace::init()
+{
+  TriboSPH::require_timestep(lmp, "Fix tribo/halfspace");
+  if (domain->triclinic)
+    error->all(FLERR, "Fix tribo/halfspace needs an orthogonal box (its grid lies along x and y)");
+  if (!domain->xperiodic || !domain->yperiodic)
+    error->all(FLERR, "Fix tribo/halfspace needs a box periodic in x and y (the half-space's "
+                      "Green's function is that of a periodic surface)");
+  ianchor = TriboSPH::custom_index(lmp, anchorname.c_str(), 4);
+  ilevel_respa = TriboSPH::outer_respa_level(lmp);
+  if (hub) hub->detach(this);
+  hub = FixTriboSPH::find(lmp);
+  if (hub) hub->attach(this);
+}
+
+/* ----------------------------------------------------------------------
+   the group's anchors must form the grid: one atom per cell, all at the same offset within
+   their cells; the modes' stiffness follows from the box
+------------------------------------------------------------------------- */
+
+void FixTriboHalfspace::check_grid()
+{
+  const double len[2] = {domain->xprd, domain->yprd};
+  cell[0] = len[0] / nx;
+  cell[1] = len[1] / ny;
+  gridlo[0] = domain->boxlo[0];
+  gridlo[1] = domain->boxlo[1];
+  const double *lo = gridlo;
+  double **anchor = atom->darray[ianchor];
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+
+  // the offset of the anchors within their cells, in (-0.5, 0.5] cells
+  double off_local[2] = {1.0, 1.0};
+  bigint unset = 0;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    if (anchor[i][3] == 0.0) {
+      unset++;
+      continue;
+    }
+    for (int d = 0; d < 2; d++) {
+      const double s = (anchor[i][d] - lo[d]) / cell[d];
+      double f = s - floor(s);
+      if (f > 0.5) f -= 1.0;
+      off_local[d] = MIN(off_local[d], f);
+    }
+  }
+  bigint unset_all;
+  MPI_Allreduce(&unset, &unset_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (unset_all > 0)
+    error->all(FLERR, "Fix tribo/halfspace {}: {} atoms joined group {} after the fix was "
+                      "defined and have no anchor; define the fix after the group is complete",
+               id, unset_all, group->names[igroup]);
+  double off[2];
+  MPI_Allreduce(off_local, off, 2, MPI_DOUBLE, MPI_MIN, world);
+  origin[0] = off[0] * cell[0];
+  origin[1] = off[1] * cell[1];
+
+  std::vector<int> count(nx * ny, 0);
+  int offgrid = 0;
+  tagint offtag = 0;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    for (int d = 0; d < 2; d++) {
+      const double s = (anchor[i][d] - lo[d] - origin[d]) / cell[d];
+      if (fabs(s - floor(s + 0.5)) > 1.0e-6 && !offgrid) {
+        offgrid = 1;
+        offtag = atom->tag[i];
+      }
+    }
+    count[cell_of(anchor[i])]++;
+  }
+  TriboSPH::check_atoms(lmp, FLERR, offgrid != 0, offtag,
+                        fmt::format("fix tribo/halfspace {}: the atom does not lie on the {} x {} "
+                                    "grid of cells {} x {} that the group's other atoms lie on",
+                                    id, nx, ny, cell[0], cell[1]));
+  MPI_Allreduce(MPI_IN_PLACE, count.data(), nx * ny, MPI_INT, MPI_SUM, world);
+  int empty = 0, crowded = 0;
+  for (const int c : count) {
+    if (c == 0) empty++;
+    if (c > 1) crowded++;
+  }
+  if (empty || crowded)
+    error->all(FLERR, "Fix tribo/halfspace {}: group {} does not fill the {} x {} grid with one "
+                      "atom per cell ({} cells empty, {} with more than one atom; the group has "
+                      "{} atoms); give the counts of the group's atoms along x and y",
+               id, group->names[igroup], nx, ny, empty, crowded, group->count(igroup));
+
+  // the stiffness of every mode of the half spectrum (r2c: the last index runs to ny/2)
+  const int nyc = ny / 2 + 1;
+  kq.assign(ncomplex(), TriboSPH::HalfSpaceStiffness());
+  const double mean_depth = depth > 0.0 ? depth : MAX(len[0], len[1]);
+  for (int ix = 0; ix < nx; ix++) {
+    const int kx = ix <= nx / 2 ? ix : ix - nx;
+    for (int iy = 0; iy < nyc; iy++) {
+      const double qx = MY_2PI * kx / len[0], qy = MY_2PI * iy / len[1];
+      kq[ix * nyc + iy] = (kx == 0 && iy == 0)
+          ? TriboSPH::halfspace_mean_stiffness(shear, poisson, mean_depth)
+          : TriboSPH::halfspace_stiffness(shear, poisson, qx, qy, nx % 2 == 0 && ix == nx / 2,
+                                          ny % 2 == 0 && iy == ny / 2);
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixTriboHalfspace::cell_of(const double *anchor) const
+{
+  int idx[2];
+  const int n[2] = {nx, ny};
+  for (int d = 0; d < 2; d++) {
+    const double s = (anchor[d] - gridlo[d] - origin[d]) / cell[d];
+    const long k = (long) floor(s + 0.5);
+    idx[d] = (int) (((k % n[d]) + n[d]) % n[d]);
+  }
+  return idx[0] * ny + idx[1];
+}
+
+/* ----------------------------------------------------------------------
+   FFTW plans of the nfields real grids, made with FFTW_ESTIMATE so that every rank and every
+   run uses the same algorithm (and so the same rounding)
+------------------------------------------------------------------------- */
+
+void FixTriboHalfspace::make_plans()
+{
+  destroy_plans();
+  const int nreal = nx * ny;
+  const int nc = ncomplex();
+  const int nf = nfields();
+  grid.assign((size_t) nf * nreal + (size_t) 2 * nf * nc, 0.0);
+  double *real = grid.data();
+  auto *spec = reinterpret_cast<fftw_complex *>(grid.data() + (size_t) nf * nreal);
+  const int n[2] = {nx, ny};
+  plan_forward = fftw_plan_many_dft_r2c(2, n, nf, real, nullptr, 1, nreal, spec, nullptr, 1, nc,
+                                        FFTW_ESTIMATE);
+  // back: the three components of the traction
+  plan_backward = fftw_plan_many_dft_c2r(2, n, 3, spec, nullptr, 1, nc, real, nullptr, 1, nreal,
+                                         FFTW_ESTIMATE);
+  if (!plan_forward || !plan_backward)
+    error->one(FLERR, "Fix tribo/halfspace {}: FFTW made no plan for the {} x {} grid", id, nx, ny);
+}
+
+void FixTriboHalfspace::destroy_plans()
+{
+  if (plan_forward) fftw_destroy_plan((fftw_plan) plan_forward);
+  if (plan_backward) fftw_destroy_plan((fftw_plan) plan_backward);
+  plan_forward = plan_backward = nullptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixTriboHalfspace::setup(int vflag)
+{
+  check_grid();
+  make_plans();
+  TriboSPH::setup_post_force(lmp, this, vflag, ilevel_respa);
+}
+
+void FixTriboHalfspace::min_setup(int vflag)
+{
+  check_grid();
+  make_plans();
+  min_post_force(vflag);
+}
+
+void FixTriboHalfspace::post_force_respa(int vflag, int ilevel, int /*iloop*/)
+{
+  if (ilevel == ilevel_respa) post_force(vflag);
+}
+
+/* ----------------------------------------------------------------------
+   the damping's power is booked as dissipated work, once per step
+------------------------------------------------------------------------- */
+
+void FixTriboHalfspace::post_force(int /*vflag*/)
+{
+  compute_forces();
+}
+
+void FixTriboHalfspace::min_post_force(int /*vflag*/)
+{
+  compute_forces();
+}
+
+/* ----------------------------------------------------------------------
+   every rank holds the whole grid (a sum over ranks of their atoms' displacements), and
+   transforms it; each applies the forces on its own atoms
+------------------------------------------------------------------------- */
+
+void FixTriboHalfspace::compute_forces()
+{
+  if (atom->nmax > nmax) {
+    nmax = atom->nmax;
+    memory->destroy(fhs);
+    memory->create(fhs, nmax, 3, "tribo/halfspace:fhs");
+    array_atom = fhs;
+  }
+  // no damping in a minimisation: its energy must be the gradient's
+  const bool damped = tdamp > 0.0 && update->whichflag != 2;
+  const int nreal = nx * ny;
+  const int nc = ncomplex();
+  const int nf = nfields();
+  double *real = grid.data();
+  auto *spec = reinterpret_cast<double(*)[2]>(grid.data() + (size_t) nf * nreal);
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  const int *mask = atom->mask;
+  const imageint *image = atom->image;
+  double **anchor = atom->darray[ianchor];
+  const int nlocal = atom->nlocal;
+
+  std::fill(real, real + (size_t) nf * nreal, 0.0);
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const int n = cell_of(anchor[i]);
+    double xu[3];
+    domain->unmap(x[i], image[i], xu);
+    for (int k = 0; k < 3; k++) real[(size_t) k * nreal + n] = xu[k] - anchor[i][k];
+    if (nf == 6)
+      for (int k = 0; k < 3; k++) real[(size_t) (3 + k) * nreal + n] = damped ? v[i][k] : 0.0;
+  }
+  MPI_Allreduce(MPI_IN_PLACE, real, nf * nreal, MPI_DOUBLE, MPI_SUM, world);
+  fftw_execute((fftw_plan) plan_forward);
+  umean = spec[(size_t) 2 * nc][0] / nreal;
+
+  // the traction of each mode, the elastic energy and the damping's dissipation (Parseval:
+  // the half spectrum counts its inner columns twice)
+  const int nyc = ny / 2 + 1;
+  const double scale = cell[0] * cell[1] / nreal;    // A_c / N: force per traction per mode
+  double energy2 = 0.0, dissipation = 0.0;
+  for (int m = 0; m < nc; m++) {
+    const int iy = m % nyc;
+    const double w = (iy == 0 || (ny % 2 == 0 && iy == ny / 2)) ? 1.0 : 2.0;
+    double u[3][2], t[3][2];
+    for (int k = 0; k < 3; k++)
+      for (int c = 0; c < 2; c++) u[k][c] = spec[(size_t) k * nc + m][c];
+    TriboSPH::halfspace_traction(kq[m], u, t);
+    for (int k = 0; k < 3; k++) energy2 += w * (u[k][0] * t[k][0] + u[k][1] * t[k][1]);
+    if (nf == 6) {
+      double ud[3][2], td[3][2];
+      for (int k = 0; k < 3; k++)
+        for (int c = 0; c < 2; c++) ud[k][c] = spec[(size_t) (3 + k) * nc + m][c];
+      TriboSPH::halfspace_traction(kq[m], ud, td);
+      for (int k = 0; k < 3; k++) {
+        dissipation += w * (ud[k][0] * td[k][0] + ud[k][1] * td[k][1]);
+        for (int c = 0; c < 2; c++) t[k][c] += tdamp * td[k][c];
+      }
+    }
+    for (int k = 0; k < 3; k++)
+      for (int c = 0; c < 2; c++) spec[(size_t) k * nc + m][c] = -scale * t[k][c];
+  }
+  fftw_execute((fftw_plan) plan_backward);
+
+  energy = 0.5 * scale * energy2;
+  const double power_dissipated = tdamp * scale * dissipation;
+  fsum_local[0] = fsum_local[1] = fsum_local[2] = 0.0;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) {
+      fhs[i][0] = fhs[i][1] = fhs[i][2] = 0.0;
+      continue;
+    }
+    const int n = cell_of(anchor[i]);
+    for (int k = 0; k < 3; k++) {
+      fhs[i][k] = real[(size_t) k * nreal + n];
+      f[i][k] += fhs[i][k];
+      fsum_local[k] += fhs[i][k];
+    }
+  }
+  if (update->whichflag != 2) damp_work.add(power_dissipated, update->dt, update->setupflag != 0);
+}
+
+/* ----------------------------------------------------------------------
+   the half-space's elastic energy (every rank holds the whole grid, so every rank knows it)
+------------------------------------------------------------------------- */
+
+double FixTriboHalfspace::compute_scalar()
+{
+  return energy;
+}
+
+/* ----------------------------------------------------------------------
+   1-3: the half-space's total force on the group, 4: its elastic energy, 5: the work the
+   damping dissipated, 6: the mean normal displacement of the grid
+------------------------------------------------------------------------- */
+
+double FixTriboHalfspace::compute_vector(int n)
+{
+  if (n == 3) return energy;
+  if (n == 4) return damp_work.total;
+  if (n == 5) return umean;
+  double all;
+  MPI_Allreduce(&fsum_local[n], &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  return all;
+}
+
+/* ----------------------------------------------------------------------
+   the modes' highest frequency over the owned atoms of the group: the largest eigenvalue of
+   K, 2 G q_max, times the cell's area, per atom mass
+------------------------------------------------------------------------- */
+
+double FixTriboHalfspace::spring_frequency_local() const
+{
+  if (cell[0] <= 0.0) return 0.0;
+  const double qx = nx > 1 ? MY_PI / cell[0] : 0.0, qy = ny > 1 ? MY_PI / cell[1] : 0.0;
+  const double qmax = sqrt(qx * qx + qy * qy);
+  const double kmax = 2.0 * shear * qmax * cell[0] * cell[1];
+  double mmin = 1.0e300;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & groupbit) mmin = MIN(mmin, TriboSPH::atom_mass(atom, i));
+  return mmin < 1.0e300 ? sqrt(kmax / mmin) : 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   the grid and the half-space go with the damping's running total, so that a fix defined
+   with another grid or material does not take them as its own
+------------------------------------------------------------------------- */
+
+void FixTriboHalfspace::write_restart(FILE *fp)
+{
+  if (comm->me != 0) return;
+  double list[RESTART_SIZE] = {(double) nx, (double) ny, youngs, poisson};
+  damp_work.pack(list + 4);
+  const int size = sizeof(list);
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(list, sizeof(double), RESTART_SIZE, fp);
+}
+
+void FixTriboHalfspace::restart(char *buf)
+{
+  const auto *list = (double *) buf;
+  if ((int) list[0] != nx || (int) list[1] != ny || list[2] != youngs || list[3] != poisson)
+    error->all(FLERR, "Fix tribo/halfspace {}: the restart file holds a half-space on a {} x {} "
+                      "grid with E {} and nu {}, but this fix has {} x {}, E {} and nu {}. Define "
+                      "the fix as it was written, or under another ID", id, (int) list[0],
+               (int) list[1], list[2], list[3], nx, ny, youngs, poisson);
+  damp_work.unpack(list + 4);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixTriboHalfspace::memory_usage()
+{
+  return (double) nmax * 3 * sizeof(double) + (double) grid.size() * sizeof(double) +
+      (double) kq.size() * sizeof(TriboSPH::HalfSpaceStiffness);
+}

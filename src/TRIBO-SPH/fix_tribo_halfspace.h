@@ -1,0 +1,77 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   TRIBO-SPH: smoothed particle hydrodynamics for sliding friction and friction heat.
+   Distributed under the GNU General Public License version 2, like LAMMPS.
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(tribo/halfspace,FixTriboHalfspace);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_TRIBO_HALFSPACE_H
+#define LMP_FIX_TRIBO_HALFSPACE_H
+
+#include "fix.h"
+#include "fix_tribo_sph.h"
+#include "tribo_sph_halfspace.h"
+#include "tribo_sph_util.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class FixTriboHalfspace : public Fix, public TriboSPH::HubClient {
+ public:
+  FixTriboHalfspace(class LAMMPS *, int, char **);
+  ~FixTriboHalfspace() override;
+  int setmask() override;
+  void post_constructor() override;
+  void init() override;
+  void setup(int) override;
+  void min_setup(int) override;
+  void post_force(int) override;
+  void post_force_respa(int, int, int) override;
+  void min_post_force(int) override;
+  double compute_scalar() override;
+  double compute_vector(int) override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+  double memory_usage() override;
+
+  void release_hub() override { hub = nullptr; }
+  const char *client_name() const override { return "Fix tribo/halfspace"; }
+  double spring_frequency_local() const override;
+
+ protected:
+  int nx, ny;                 // the grid of the group's atoms (one atom per cell)
+  double youngs, poisson, shear;
+  double depth;               // of the layer whose stiffness the mean mode gets
+  double tdamp;               // Kelvin-Voigt time of the damped modes (0: undamped)
+  double cell[2];             // grid spacing (length)
+  double gridlo[2];           // the box's lower corner when the grid was set up
+  double origin[2];           // the grid's offset from it, from the atoms' anchors
+  double energy, fsum_local[3], umean;    // energy and umean: of the whole grid
+  TriboSPH::RunningTotal damp_work;
+  int ianchor, nmax, ilevel_respa;
+  double **fhs;               // the half-space's force on each atom (elastic and damping)
+  std::vector<TriboSPH::HalfSpaceStiffness> kq;    // per mode of the half spectrum
+  std::vector<double> grid;   // 3 (6 with damping) real fields, then the half spectra
+  void *plan_forward, *plan_backward;
+  FixTriboSPH *hub;
+  std::string propid, anchorname;
+  TriboSPH::PropertyFixes props;
+
+  int nfields() const { return tdamp > 0.0 ? 6 : 3; }
+  int ncomplex() const { return nx * (ny / 2 + 1); }
+  void make_plans();
+  void destroy_plans();
+  void check_grid();
+  int cell_of(const double *anchor) const;
+  void compute_forces();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
