@@ -253,6 +253,11 @@ add_scene_test(test_rough_restart 600)
 # Hertz's line and point contact, Tabor's hardness and a flat-on-flat shear through pair
 # tribo/contact and SPH solids, on 2 ranks (about 70 s)
 add_scene_test(test_contact_mechanics 300)
+# fix tribo/halfspace beneath SPH layers: a sinusoidal pressure and Hertz's line contact on a
+# thin layer against closed forms, with their held-base controls, 2 ranks (about 40 s)
+if(TRIBO_SPH_FFTW)
+  add_scene_test(test_halfspace_scene 300)
+endif()
 # pair tribo/sph correction gradient: conduction at a free surface and a small cube's stiffness
 # against closed forms (50 s)
 add_scene_test(test_correction_scene 300)

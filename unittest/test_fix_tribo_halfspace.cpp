@@ -100,6 +100,70 @@ TEST(HalfSpace, TractionIsTheMatrixProduct)
   }
 }
 
+// the heat column's solver against the continuum: a semi-infinite body whose surface is held
+// at 1 from t = 0 draws the flux kappa / sqrt(pi alpha t) (Carslaw and Jaeger 1959, sec. 2.5),
+// and a surface mode cos(q x) held at 1 settles to the flux kappa q (T = exp(-q z) cos(q x)).
+// On a fine column (top 0, first volume 0.01, growth 1.05) both within 0.5 %; on the fix's
+// column (half a spacing a beneath the surface node, a first volume of a/4, growth 1.25) the
+// transient at sqrt(alpha t) = 10 a and the steady mode at q a = 0.2 are compared with the
+// closed forms for a half-space whose surface lies a/2 below the node (the node's own cell
+// above it: a surface resistance a/(2 kappa)), within 1 % (measured -0.31 % and -0.42 %)
+namespace heatcol {
+using LAMMPS_NS::TriboSPH::heat_column;
+using LAMMPS_NS::TriboSPH::heat_column_step;
+
+double transient_flux(const LAMMPS_NS::TriboSPH::HeatColumn &c, double dt, double tend)
+{
+  std::vector<double> t(2 * c.width.size(), 0.0), scratch(c.width.size());
+  const double surf[2] = {1.0, 0.0};
+  double flux[2] = {0.0, 0.0};
+  for (double time = 0.0; time < tend - 0.5 * dt; time += dt)
+    heat_column_step(c, 0.0, dt, surf, reinterpret_cast<double(*)[2]>(t.data()), scratch.data(), flux);
+  return flux[0];
+}
+
+double steady_flux(const LAMMPS_NS::TriboSPH::HeatColumn &c, double q, double dt, int steps)
+{
+  std::vector<double> t(2 * c.width.size(), 0.0), scratch(c.width.size());
+  const double surf[2] = {0.6, 0.8};
+  double flux[2] = {0.0, 0.0};
+  for (int n = 0; n < steps; n++)
+    heat_column_step(c, q * q, dt, surf, reinterpret_cast<double(*)[2]>(t.data()), scratch.data(), flux);
+  // a complex surface value: the flux is proportional, with the same phase
+  EXPECT_NEAR(flux[1] / flux[0], 0.8 / 0.6, 1e-12);
+  return std::hypot(flux[0], flux[1]);
+}
+}    // namespace heatcol
+
+TEST(HalfSpaceHeat, FineColumnMatchesTheSemiInfiniteBody)
+{
+  const double k = 2.0, cap = 3.0, alpha = k / cap;
+  const auto c = heatcol::heat_column(k, cap, 0.0, 0.01, 1.05, 220);
+  for (const double tend : {0.25, 1.0}) {
+    const double f = heatcol::transient_flux(c, 1e-4, tend);
+    EXPECT_NEAR(f / (k / sqrt(M_PI * alpha * tend)), 1.0, 5e-3) << "t " << tend;
+  }
+  const double q = 0.7;
+  EXPECT_NEAR(heatcol::steady_flux(c, q, 0.05, 4000) / (k * q), 1.0, 5e-3);
+}
+
+TEST(HalfSpaceHeat, TheFixsColumnMatchesItWithinOnePerCent)
+{
+  const double k = 2.0, cap = 3.0, alpha = k / cap, a = 1.0;
+  const auto c = heatcol::heat_column(k, cap, 0.5 * a, 0.25 * a, 1.25, 48);
+  // the transient: the link a/2 is a surface resistance R = a/(2k), h = 1/(k R): the flux
+  // k h exp(h^2 alpha t) erfc(h sqrt(alpha t)) (Carslaw and Jaeger, sec. 2.7), at
+  // sqrt(alpha t) = 10 a 0.9988 of the held surface's
+  const double tend = 100.0 * a * a / alpha, h = 2.0 / a, x = h * sqrt(alpha * tend);
+  const double expect = k * h * exp(x * x) * std::erfc(x);
+  const double f = heatcol::transient_flux(c, 0.01 * a * a / alpha, tend);
+  EXPECT_NEAR(f / expect, 1.0, 0.01);
+  // the steady mode: kappa q / (1 + q a / 2)
+  const double q = 0.2 / a;
+  EXPECT_NEAR(heatcol::steady_flux(c, q, 0.5 * a * a / alpha, 4000) / (k * q / (1.0 + 0.5 * q * a)),
+              1.0, 0.01);
+}
+
 class TriboHalfspace : public LammpsTest {
  protected:
   int n = 0;
@@ -342,6 +406,65 @@ TEST_F(TriboHalfspace, BadInputStopsWithAClearError)
   cmd("change_box all boundary p f f");
   cmd("fix hs all tribo/halfspace 8 8 2.6 0.3");
   EXPECT_LMP_ERROR(cmd("run 0 post no"), "needs a box periodic in x and y");
+}
+
+// conduct: a layer heated at its face loses heat into the half-space, and a run continued
+// from a restart file is the uninterrupted one (the columns' temperatures come back)
+TEST_F(TriboHalfspace, ConductionContinuesAcrossARestart)
+{
+  auto scene = [&]() {
+    cmds({"units micro", "atom_style atomic", "atom_modify map array", "boundary p p f",
+          "comm_modify vel yes", "lattice sc 0.855", "region box block 0 4 0 4 -0.5 3.5",
+          "create_box 1 box", "create_atoms 1 box", "mass 1 $(7.86*0.855^3)",
+          "pair_style tribo/sph mechanics no", "pair_coeff 1 1 7.86 1.075e8 5.25e7",
+          "fix hub all tribo/sph move no state no", "fix heat all tribo/heat Fe-const.thermal",
+          "region face block INF INF INF INF -0.1 0.1 units lattice", "group face region face",
+          "region last block INF INF INF INF 2.9 3.1 units lattice", "group last region last",
+          "timestep 0.002", "thermo 0"});
+  };
+  const std::string hs = "fix hs last tribo/halfspace 4 4 2.1e8 0.29 conduct 80.2e3 7.86 450.2 300";
+  scene();
+  cmds({"set group all temperature 300", "fix src face tribo/source 2e4 $(0.855^2) band 1e6 x",
+        hs, "run 200 post no", "write_restart halfspace_heat.restart", "run 200 post no"});
+  const double q_ref = fix("hs")->compute_vector(6);
+  const double t_ref = sum_atoms([&](int a) { return lmp->atom->temperature[a]; });
+  // heat went into the half-space, and less than was put in
+  EXPECT_GT(q_ref, 0.0);
+  EXPECT_LT(q_ref, fix("src")->compute_vector(1));
+  close();
+  open();
+  cmds({"read_restart halfspace_heat.restart", "pair_style tribo/sph mechanics no",
+        "pair_coeff 1 1 7.86 1.075e8 5.25e7", "fix hub all tribo/sph move no state no",
+        "fix heat all tribo/heat Fe-const.thermal",
+        "region face block INF INF INF INF -0.1 0.1 units lattice", "group face region face",
+        "region last block INF INF INF INF 2.9 3.1 units lattice", "group last region last",
+        "fix src face tribo/source 2e4 $(0.855^2) band 1e6 x", hs, "timestep 0.002", "thermo 0",
+        "run 200 post no"});
+  EXPECT_NEAR(fix("hs")->compute_vector(6), q_ref, 1e-12 * q_ref);
+  EXPECT_NEAR(sum_atoms([&](int a) { return lmp->atom->temperature[a]; }), t_ref, 1e-12 * t_ref);
+  close();
+  open();
+  // the settings must be those it was written with
+  cmds({"read_restart halfspace_heat.restart", "pair_style tribo/sph mechanics no",
+        "pair_coeff 1 1 7.86 1.075e8 5.25e7",
+        "region last block INF INF INF INF 2.9 3.1 units lattice", "group last region last"});
+  EXPECT_LMP_ERROR(cmd("fix hs last tribo/halfspace 4 4 2.1e8 0.29 conduct 80.2e3 7.86 450.2 310"),
+                   "conducts \\(kappa 80200, rho cp .*, T 300\\) but this fix conducts");
+  EXPECT_LMP_ERROR(cmd("fix hs last tribo/halfspace 4 4 2.1e8 0.29"), "but this fix does not conduct");
+  std::remove("halfspace_heat.restart");
+  close();
+  open();
+  // conduct needs the hub and the temperatures
+  cmds({"units micro", "atom_style atomic", "boundary p p f", "lattice sc 1.0",
+        "region box block 0 4 0 4 -0.5 0.5", "create_box 1 box", "create_atoms 1 box",
+        "mass 1 1.0", "pair_style zero 1.0", "pair_coeff * *", "timestep 0.01",
+        "fix hs all tribo/halfspace 4 4 2.1e8 0.29 conduct 80.2e3 7.86 450.2 300"});
+  EXPECT_LMP_ERROR(cmd("run 0 post no"), "conduct needs fix tribo/sph and fix tribo/heat");
+  cmd("unfix hs");
+  EXPECT_LMP_ERROR(cmd("fix hs all tribo/halfspace 4 4 2.1e8 0.29 conduct 80.2e3 7.86 -1 300"),
+                   "kappa, rho and cp must be > 0");
+  EXPECT_LMP_ERROR(cmd("fix hs all tribo/halfspace 4 4 2.1e8 0.29 conduct 80.2e3 7.86 450.2"),
+                   "Illegal fix tribo/halfspace conduct");
 }
 
 }    // namespace

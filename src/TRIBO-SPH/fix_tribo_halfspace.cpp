@@ -31,13 +31,22 @@ using namespace FixConst;
 using MathConst::MY_2PI;
 using MathConst::MY_PI;
 
-static constexpr int RESTART_SIZE = 7;
+// the restart layout: the grid and the material, the damping's work, then the conduction's
+// settings and total, then (with conduct) the columns' temperatures
+static constexpr int RESTART_HEAD = 14;
+// the columns below each surface mode: beneath the bottom atoms' cells (half a spacing deep,
+// the spacing sqrt(A_c)), volumes from a quarter spacing wide, 25 % wider each, down to
+// about 5e4 spacings (a semi-infinite body for any run)
+static constexpr int HEAT_VOLUMES = 48;
+static constexpr double HEAT_FIRST = 0.25;
+static constexpr double HEAT_GROWTH = 1.25;
 
 /* ---------------------------------------------------------------------- */
 
 FixTriboHalfspace::FixTriboHalfspace(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), nx(0), ny(0), youngs(0.0), poisson(0.0), shear(0.0), depth(-1.0),
-    tdamp(0.0), cell{0.0, 0.0}, gridlo{0.0, 0.0}, origin{0.0, 0.0}, energy(0.0), fsum_local{0.0, 0.0, 0.0},
+    tdamp(0.0), heat_on(0), hkappa(0.0), hrho(0.0), hcp(0.0), htemp(0.0), heat_power(0.0),
+    plan_heat_forward(nullptr), plan_heat_backward(nullptr), cell{0.0, 0.0}, gridlo{0.0, 0.0}, origin{0.0, 0.0}, energy(0.0), fsum_local{0.0, 0.0, 0.0},
     umean(0.0), ianchor(-1), nmax(0), ilevel_respa(-1), fhs(nullptr),
     plan_forward(nullptr), plan_backward(nullptr), hub(nullptr)
 {
@@ -69,6 +78,17 @@ FixTriboHalfspace::FixTriboHalfspace(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, "Fix tribo/halfspace damp must be >= 0 (a time; 0: undamped), got {}",
                    tdamp);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "conduct") == 0) {
+      if (iarg + 5 > narg) utils::missing_cmd_args(FLERR, "fix tribo/halfspace conduct", error);
+      hkappa = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      hrho = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      hcp = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
+      htemp = utils::numeric(FLERR, arg[iarg + 4], false, lmp);
+      if (!(hkappa > 0.0) || !(hrho > 0.0) || !(hcp > 0.0) || !(htemp >= 0.0))
+        error->all(FLERR, "Fix tribo/halfspace conduct kappa rho cp T: kappa, rho and cp must "
+                          "be > 0 and T >= 0, got {} {} {} {}", hkappa, hrho, hcp, htemp);
+      heat_on = 1;
+      iarg += 5;
     } else
       error->all(FLERR, "Unknown fix tribo/halfspace keyword '{}'", arg[iarg]);
   }
@@ -77,13 +97,13 @@ FixTriboHalfspace::FixTriboHalfspace(LAMMPS *lmp, int narg, char **arg) :
 
   scalar_flag = 1;
   vector_flag = 1;
-  size_vector = 6;
+  size_vector = 8;
   global_freq = 1;
   extscalar = 1;
   extvector = 1;
   energy_global_flag = 1;
   peratom_flag = 1;
-  size_peratom_cols = 3;
+  size_peratom_cols = 4;
   peratom_freq = 1;
   restart_global = 1;
   propid = std::string(id) + "_ANCHOR";
@@ -144,6 +164,9 @@ void FixTriboHalfspace::init()
   if (hub) hub->detach(this);
   hub = FixTriboSPH::find(lmp);
   if (hub) hub->attach(this);
+  if (heat_on && (!hub || !atom->temperature_flag))
+    error->all(FLERR, "Fix tribo/halfspace conduct needs fix tribo/sph and fix tribo/heat (the "
+                      "temperatures of the group's atoms, and where their heat goes)");
 }
 
 /* ----------------------------------------------------------------------
@@ -234,6 +257,14 @@ void FixTriboHalfspace::check_grid()
                                           ny % 2 == 0 && iy == ny / 2);
     }
   }
+  if (heat_on) {
+    const double spacing = sqrt(cell[0] * cell[1]);
+    column = TriboSPH::heat_column(hkappa, hrho * hcp, 0.5 * spacing, HEAT_FIRST * spacing,
+                                   HEAT_GROWTH, HEAT_VOLUMES);
+    // a column restored from a restart file stays; a new one starts at the far field
+    const size_t ncol = (size_t) 2 * HEAT_VOLUMES * ncomplex();
+    if (tcol.size() != ncol) tcol.assign(ncol, 0.0);
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -270,7 +301,13 @@ void FixTriboHalfspace::make_plans()
   // back: the three components of the traction
   plan_backward = fftw_plan_many_dft_c2r(2, n, 3, spec, nullptr, 1, nc, real, nullptr, 1, nreal,
                                          FFTW_ESTIMATE);
-  if (!plan_forward || !plan_backward)
+  if (heat_on) {
+    hgrid.assign((size_t) nreal + (size_t) 2 * nc, 0.0);
+    auto *hspec = reinterpret_cast<fftw_complex *>(hgrid.data() + nreal);
+    plan_heat_forward = fftw_plan_dft_r2c_2d(nx, ny, hgrid.data(), hspec, FFTW_ESTIMATE);
+    plan_heat_backward = fftw_plan_dft_c2r_2d(nx, ny, hspec, hgrid.data(), FFTW_ESTIMATE);
+  }
+  if (!plan_forward || !plan_backward || (heat_on && (!plan_heat_forward || !plan_heat_backward)))
     error->one(FLERR, "Fix tribo/halfspace {}: FFTW made no plan for the {} x {} grid", id, nx, ny);
 }
 
@@ -278,7 +315,9 @@ void FixTriboHalfspace::destroy_plans()
 {
   if (plan_forward) fftw_destroy_plan((fftw_plan) plan_forward);
   if (plan_backward) fftw_destroy_plan((fftw_plan) plan_backward);
-  plan_forward = plan_backward = nullptr;
+  if (plan_heat_forward) fftw_destroy_plan((fftw_plan) plan_heat_forward);
+  if (plan_heat_backward) fftw_destroy_plan((fftw_plan) plan_heat_backward);
+  plan_forward = plan_backward = plan_heat_forward = plan_heat_backward = nullptr;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -309,6 +348,7 @@ void FixTriboHalfspace::post_force_respa(int vflag, int ilevel, int /*iloop*/)
 void FixTriboHalfspace::post_force(int /*vflag*/)
 {
   compute_forces();
+  if (heat_on) conduct();
 }
 
 void FixTriboHalfspace::min_post_force(int /*vflag*/)
@@ -326,7 +366,7 @@ void FixTriboHalfspace::compute_forces()
   if (atom->nmax > nmax) {
     nmax = atom->nmax;
     memory->destroy(fhs);
-    memory->create(fhs, nmax, 3, "tribo/halfspace:fhs");
+    memory->create(fhs, nmax, 4, "tribo/halfspace:fhs");
     array_atom = fhs;
   }
   // no damping in a minimisation: its energy must be the gradient's
@@ -391,10 +431,11 @@ void FixTriboHalfspace::compute_forces()
   fsum_local[0] = fsum_local[1] = fsum_local[2] = 0.0;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) {
-      fhs[i][0] = fhs[i][1] = fhs[i][2] = 0.0;
+      fhs[i][0] = fhs[i][1] = fhs[i][2] = fhs[i][3] = 0.0;
       continue;
     }
     const int n = cell_of(anchor[i]);
+    fhs[i][3] = 0.0;
     for (int k = 0; k < 3; k++) {
       fhs[i][k] = real[(size_t) k * nreal + n];
       f[i][k] += fhs[i][k];
@@ -402,6 +443,64 @@ void FixTriboHalfspace::compute_forces()
     }
   }
   if (update->whichflag != 2) damp_work.add(power_dissipated, update->dt, update->setupflag != 0);
+}
+
+/* ----------------------------------------------------------------------
+   heat into the half-space: the surface temperatures (the group's atoms, above the far
+   field) by FFT, one backward-Euler step of every mode's column (none at the setup, whose
+   flux is that of the columns as they are), and each atom's share of the flux back; the
+   heat leaves the atoms through the hub's external heat power
+------------------------------------------------------------------------- */
+
+void FixTriboHalfspace::conduct()
+{
+  const int nreal = nx * ny;
+  const int nc = ncomplex();
+  const int nyc = ny / 2 + 1;
+  double *real = hgrid.data();
+  auto *spec = reinterpret_cast<double(*)[2]>(hgrid.data() + nreal);
+  const int *mask = atom->mask;
+  double **anchor = atom->darray[ianchor];
+  const double *temp = atom->temperature;
+  const int nlocal = atom->nlocal;
+
+  std::fill(real, real + nreal, 0.0);
+  for (int i = 0; i < nlocal; i++)
+    if (mask[i] & groupbit) real[cell_of(anchor[i])] = temp[i] - htemp;
+  MPI_Allreduce(MPI_IN_PLACE, real, nreal, MPI_DOUBLE, MPI_SUM, world);
+  fftw_execute((fftw_plan) plan_heat_forward);
+
+  const bool advance = !update->setupflag;
+  const double dt = update->dt;
+  auto *t = reinterpret_cast<double(*)[2]>(tcol.data());
+  std::vector<double> scratch(HEAT_VOLUMES);
+  const double len[2] = {cell[0] * nx, cell[1] * ny};
+  for (int m = 0; m < nc; m++) {
+    const int ix = m / nyc, iy = m % nyc;
+    const int kx = ix <= nx / 2 ? ix : ix - nx;
+    const double qx = MY_2PI * kx / len[0], qy = MY_2PI * iy / len[1];
+    double *tm = &t[(size_t) m * HEAT_VOLUMES][0];
+    double flux[2];
+    if (advance) {
+      TriboSPH::heat_column_step(column, qx * qx + qy * qy, dt, spec[m],
+                                 reinterpret_cast<double(*)[2]>(tm), scratch.data(), flux);
+    } else {
+      for (int r = 0; r < 2; r++) flux[r] = hkappa * (spec[m][r] - tm[r]) / column.dist[0];
+    }
+    // flux per mode back to the sites: the area of a cell over N (c2r is unnormalised)
+    for (int r = 0; r < 2; r++) spec[m][r] = flux[r] * cell[0] * cell[1] / nreal;
+  }
+  heat_power = spec[0][0] * nreal;
+  fftw_execute((fftw_plan) plan_heat_backward);
+
+  double *qext = hub->heat_power();
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double p = real[cell_of(anchor[i])];
+    fhs[i][3] = p;
+    qext[i] -= p;
+  }
+  heat_total.add(heat_power, dt, update->setupflag != 0);
 }
 
 /* ----------------------------------------------------------------------
@@ -415,11 +514,14 @@ double FixTriboHalfspace::compute_scalar()
 
 /* ----------------------------------------------------------------------
    1-3: the half-space's total force on the group, 4: its elastic energy, 5: the work the
-   damping dissipated, 6: the mean normal displacement of the grid
+   damping dissipated, 6: the mean normal displacement of the grid, 7: the heat that went
+   into the half-space, 8: its power in the last step
 ------------------------------------------------------------------------- */
 
 double FixTriboHalfspace::compute_vector(int n)
 {
+  if (n == 6) return heat_total.total;
+  if (n == 7) return heat_power;
   if (n == 3) return energy;
   if (n == 4) return damp_work.total;
   if (n == 5) return umean;
@@ -453,11 +555,21 @@ double FixTriboHalfspace::spring_frequency_local() const
 void FixTriboHalfspace::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
-  double list[RESTART_SIZE] = {(double) nx, (double) ny, youngs, poisson};
-  damp_work.pack(list + 4);
-  const int size = sizeof(list);
+  std::vector<double> list(RESTART_HEAD, 0.0);
+  list[0] = nx;
+  list[1] = ny;
+  list[2] = youngs;
+  list[3] = poisson;
+  damp_work.pack(&list[4]);
+  list[7] = heat_on;
+  list[8] = hkappa;
+  list[9] = hrho * hcp;
+  list[10] = htemp;
+  heat_total.pack(&list[11]);
+  if (heat_on) list.insert(list.end(), tcol.begin(), tcol.end());
+  const int size = (int) (list.size() * sizeof(double));
   fwrite(&size, sizeof(int), 1, fp);
-  fwrite(list, sizeof(double), RESTART_SIZE, fp);
+  fwrite(list.data(), sizeof(double), list.size(), fp);
 }
 
 void FixTriboHalfspace::restart(char *buf)
@@ -468,13 +580,30 @@ void FixTriboHalfspace::restart(char *buf)
                       "grid with E {} and nu {}, but this fix has {} x {}, E {} and nu {}. Define "
                       "the fix as it was written, or under another ID", id, (int) list[0],
                (int) list[1], list[2], list[3], nx, ny, youngs, poisson);
+  if ((int) list[7] != heat_on ||
+      (heat_on && (list[8] != hkappa || list[9] != hrho * hcp || list[10] != htemp)))
+    error->all(FLERR, "Fix tribo/halfspace {}: the restart file holds a half-space {} but this "
+                      "fix {}; its temperatures would be read as another body's. Define the fix "
+                      "with the conduct settings it was written with", id,
+               list[7] != 0.0 ? fmt::format("that conducts (kappa {}, rho cp {}, T {})", list[8],
+                                            list[9], list[10])
+                              : std::string("that does not conduct"),
+               heat_on ? fmt::format("conducts with kappa {}, rho cp {}, T {}", hkappa,
+                                     hrho * hcp, htemp)
+                       : std::string("does not conduct"));
   damp_work.unpack(list + 4);
+  heat_total.unpack(list + 11);
+  if (heat_on) {
+    const size_t ncol = (size_t) 2 * HEAT_VOLUMES * ncomplex();
+    tcol.assign(list + RESTART_HEAD, list + RESTART_HEAD + ncol);
+  }
 }
 
 /* ---------------------------------------------------------------------- */
 
 double FixTriboHalfspace::memory_usage()
 {
-  return (double) nmax * 3 * sizeof(double) + (double) grid.size() * sizeof(double) +
+  return (double) nmax * 4 * sizeof(double) +
+      (double) (grid.size() + hgrid.size() + tcol.size()) * sizeof(double) +
       (double) kq.size() * sizeof(TriboSPH::HalfSpaceStiffness);
 }

@@ -48,13 +48,21 @@ class FixTriboHalfspace : public Fix, public TriboSPH::HubClient {
   double youngs, poisson, shear;
   double depth;               // of the layer whose stiffness the mean mode gets
   double tdamp;               // Kelvin-Voigt time of the damped modes (0: undamped)
+  int heat_on;                // the half-space conducts heat (keyword conduct)
+  double hkappa, hrho, hcp, htemp;    // its conductivity, density, heat capacity, far field
+  double heat_power;          // heat into the half-space in the last step (power)
+  TriboSPH::RunningTotal heat_total;
+  TriboSPH::HeatColumn column;
+  std::vector<double> tcol;   // the columns' temperatures below T_far: 2 nz per mode
+  std::vector<double> hgrid;  // the surface temperatures, then their half spectrum
+  void *plan_heat_forward, *plan_heat_backward;
   double cell[2];             // grid spacing (length)
   double gridlo[2];           // the box's lower corner when the grid was set up
   double origin[2];           // the grid's offset from it, from the atoms' anchors
   double energy, fsum_local[3], umean;    // energy and umean: of the whole grid
   TriboSPH::RunningTotal damp_work;
   int ianchor, nmax, ilevel_respa;
-  double **fhs;               // the half-space's force on each atom (elastic and damping)
+  double **fhs;               // per atom: the half-space's force (elastic and damping), heat power
   std::vector<TriboSPH::HalfSpaceStiffness> kq;    // per mode of the half spectrum
   std::vector<double> grid;   // 3 (6 with damping) real fields, then the half spectra
   void *plan_forward, *plan_backward;
@@ -69,6 +77,7 @@ class FixTriboHalfspace : public Fix, public TriboSPH::HubClient {
   void check_grid();
   int cell_of(const double *anchor) const;
   void compute_forces();
+  void conduct();
 };
 
 }    // namespace LAMMPS_NS

@@ -19,6 +19,7 @@
 #define LMP_TRIBO_SPH_HALFSPACE_H
 
 #include <cmath>
+#include <vector>
 
 namespace LAMMPS_NS {
 namespace TriboSPH {
@@ -71,6 +72,70 @@ namespace TriboSPH {
       t[1][c] = k.xy * u[0][c] + k.yy * u[1][c] + s * k.yz * u[2][o];
       t[2][c] = k.zz * u[2][c] - s * (k.xz * u[0][o] + k.yz * u[1][o]);
     }
+  }
+
+  // Heat conduction into the half-space, one Fourier mode q of the surface at a time: each
+  // mode's temperature below the surface obeys dT/dt = alpha (d^2T/dz^2 - q^2 T), discretised
+  // in depth by finite volumes of widths w_j (j = 0..nz-1, from the surface down; the centres
+  // of volumes j-1 and j are dist_j apart, dist_0 from the surface node) on which backward
+  // Euler steps; the surface node's temperature t_surf is given (the layer's), the bottom is
+  // held at 0 beyond the last volume (half its width below its centre).
+  struct HeatColumn {
+    std::vector<double> width, dist;    // the volumes' widths, their centres' distances
+    double conductivity = 0.0, capacity = 0.0;    // kappa, and rho c_p per volume
+  };
+
+  // a column that begins the depth top below the surface node (the node's own cell above
+  // it), with a first volume of width w0, each next one growth times as wide
+  inline HeatColumn heat_column(double conductivity, double capacity, double top, double w0,
+                                double growth, int nz)
+  {
+    HeatColumn c;
+    c.conductivity = conductivity;
+    c.capacity = capacity;
+    double w = w0;
+    for (int j = 0; j < nz; j++) {
+      c.width.push_back(w);
+      c.dist.push_back(j == 0 ? top + 0.5 * w0 : 0.5 * (c.width[j - 1] + w));
+      w *= growth;
+    }
+    return c;
+  }
+
+  // one step dt of mode q^2 = q2 of the column's complex temperatures t (in place, 2 per
+  // volume) with the surface temperature t_surf (re, im); returns the heat flux out of the
+  // surface into the column at the end of the step, kappa (t_surf - t_0) / dist_0, through
+  // flux (re, im); scratch holds 2 nz values
+  inline void heat_column_step(const HeatColumn &c, double q2, double dt, const double *t_surf,
+                               double (*t)[2], double *scratch, double *flux)
+  {
+    const int nz = (int) c.width.size();
+    const double k = c.conductivity;
+    // the tridiagonal system: -lo_j T_{j-1} + d_j T_j - up_j T_{j+1} = C_j T_j^old / dt,
+    // solved by the Thomas algorithm (real coefficients: both parts at once)
+    double *cp = scratch;    // the modified upper diagonal
+    double rhs_prev[2] = {0.0, 0.0};
+    for (int j = 0; j < nz; j++) {
+      const double lo = k / c.dist[j];
+      const double up = j + 1 < nz ? k / c.dist[j + 1] : k / (0.5 * c.width[j]);
+      const double cap = c.capacity * c.width[j] / dt;
+      const double diag = cap + lo + up + k * q2 * c.width[j];
+      double rhs[2] = {cap * t[j][0], cap * t[j][1]};
+      if (j == 0) {
+        rhs[0] += lo * t_surf[0];
+        rhs[1] += lo * t_surf[1];
+      }
+      const double denom = j == 0 ? diag : diag - lo * cp[j - 1];
+      cp[j] = (j + 1 < nz ? up : 0.0) / denom;
+      for (int r = 0; r < 2; r++) {
+        rhs[r] = (rhs[r] + (j == 0 ? 0.0 : lo * rhs_prev[r])) / denom;
+        t[j][r] = rhs[r];
+        rhs_prev[r] = rhs[r];
+      }
+    }
+    for (int j = nz - 2; j >= 0; j--)
+      for (int r = 0; r < 2; r++) t[j][r] += cp[j] * t[j + 1][r];
+    for (int r = 0; r < 2; r++) flux[r] = k * (t_surf[r] - t[0][r]) / c.dist[0];
   }
 
 }    // namespace TriboSPH

@@ -1,0 +1,112 @@
+#!/usr/bin/python3
+"""fix tribo/halfspace beneath SPH layers: the quick variants of examples/halfspace/in.layer
+and of Hertz's line contact on a thin layer (examples/contact-mechanics/in.hertz -var base
+halfspace), on 2 MPI ranks.
+usage: test_halfspace_scene.py <lmp> <plugin dir> <potentials dir>
+
+Physics checks, against closed forms (Johnson, Contact Mechanics, 1985):
+- an iron layer of 8 spacings on an iron half-space under p cos(q x), wavelength 32 spacings,
+  is one half-space: the top face's displacement within 6 % of 2 (1 - nu^2) p / (E q)
+  (measured 0.955: the SPH solid's own stiffness; a full-depth SPH layer of 64 spacings on a
+  held base gives 0.945, bench/halfspace/run-cost.sh), and sigma_zz below the top layer
+  within 10 % of p of -p (1 + q d) exp(-q d) (measured 8.2 %; the full-depth layer 4.6 %);
+- the control: the same layer on a held base is far stiffer (0.56: the finite layer), so
+  the half-space carries the compliance of the deep bulk;
+- Hertz's line contact at m 3 on a layer of 6 spacings on the half-space: the half-width and
+  the peak pressure within 2 % and the profile within 2 % of p0 (measured +0.4 %, +0.4 %,
+  0.6 %); the control, the same layer on a held base, is off by more than 3 % in the peak
+  (measured -3.3 %, +5.6 %, 3.7 %).
+- heat (examples/halfspace/in.heat, 1 rank): a uniform flux into the face of 8 layers on the
+  conducting half-space, at sqrt(alpha t) = 8 a: the face's rise within 3 % of the closed
+  form at depth a/2 (measured -1.9 %; full-depth SPH, 80 layers, -1.7 %), and the heat that
+  went into the half-space within 5 % of the closed form's share below 8 a (measured 0.2823
+  against 0.2775); the control, an insulated bottom, is more than 10 % too hot (+17.7 %).
+Bad input: in.layer -var base glue ends with a non-zero status and a line naming it.
+"""
+import os
+import sys
+import tempfile
+
+from scene_run import Checks, run_input
+from tribo_sph import halfspace, hertz
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+LAYER = os.path.join(HERE, "..", "examples", "halfspace", "in.layer")
+HERTZ = os.path.join(HERE, "..", "examples", "contact-mechanics", "in.hertz")
+
+lmp, plugindir, potentials = sys.argv[1:4]
+check = Checks()
+
+
+def layer(base):
+    with tempfile.TemporaryDirectory() as out:
+        r = run_input(lmp, plugindir, potentials, LAYER, out, ["-var", "base", base], nprocs=2)
+        check(f"layer on {base}: the run ends", r.returncode == 0, r.stderr[-1000:])
+        return halfspace.analyze(out) if r.returncode == 0 else None
+
+
+res = layer("halfspace")
+if res:
+    check("layer on the half-space: the top face's displacement within 6 % of the half-space's",
+          abs(res["ratio"] - 1.0) < 0.06, f"{res['ratio']:.4f}")
+    check("layer on the half-space: sigma_zz below the top layer within 10 % of p",
+          res["szz_err"] < 0.10, f"{res['szz_err']:.4f}")
+ctl = layer("rigid")
+if ctl:
+    check("control, the layer on a held base: stiffer than the half-space by more than 30 %",
+          ctl["ratio"] < 0.7, f"{ctl['ratio']:.4f}")
+
+
+def hertz_run(base):
+    with tempfile.TemporaryDirectory() as out:
+        r = run_input(lmp, plugindir, potentials, HERTZ, out,
+                      ["-var", "m", "3", "-var", "hl", "2", "-var", "base", base], nprocs=2)
+        check(f"hertz on {base}: the run ends", r.returncode == 0, r.stderr[-1000:])
+        if r.returncode != 0:
+            return None
+        h = hertz.analyze(out)
+        return h["b_moment"] / h["b"] - 1.0, h["peak"] / h["p0"] - 1.0, h["profile_rms"]
+
+
+h = hertz_run("halfspace")
+if h:
+    db, dp, rms = h
+    check("hertz on the half-space: half-width within 2 % of Hertz's", abs(db) < 0.02, f"{db:+.4f}")
+    check("hertz on the half-space: peak pressure within 2 % of p0", abs(dp) < 0.02, f"{dp:+.4f}")
+    check("hertz on the half-space: profile within 2 % of p0 (rms)", rms < 0.02, f"{rms:.4f}")
+h = hertz_run("rigid")
+if h:
+    check("control, hertz on the same layer on a held base: peak off by more than 3 %",
+          abs(h[1]) > 0.03, f"{h[0]:+.4f}, {h[1]:+.4f}, {h[2]:.4f}")
+
+HEAT = os.path.join(HERE, "..", "examples", "halfspace", "in.heat")
+
+
+def heat(base):
+    with tempfile.TemporaryDirectory() as out:
+        r = run_input(lmp, plugindir, potentials, HEAT, out, ["-var", "base", base])
+        check(f"heat on {base}: the run ends", r.returncode == 0, r.stderr[-1000:])
+        return halfspace.analyze_heat(out) if r.returncode == 0 else None
+
+
+res = heat("halfspace")
+if res:
+    check("heat, on the half-space: the face's rise within 3 % of the closed form at depth a/2",
+          abs(res["ratio"] - 1.0) < 0.03, f"{res['ratio']:.4f}")
+    check("heat, on the half-space: its share of the heat within 5 % of the closed form's",
+          abs(res["share"] / res["share_half"] - 1.0) < 0.05,
+          f"{res['share']:.4f} against {res['share_half']:.4f}")
+res = heat("insulated")
+if res:
+    check("control, an insulated bottom: the face more than 10 % too hot", res["ratio"] > 1.1,
+          f"{res['ratio']:.4f}")
+
+with tempfile.TemporaryDirectory() as out:
+    r = run_input(lmp, plugindir, potentials, LAYER, out, ["-var", "base", "glue"])
+    log = os.path.join(out, "log.lammps")
+    text = open(log).read() if os.path.isfile(log) else ""
+    check("in.layer -var base glue: stops, naming the variable",
+          r.returncode != 0 and "base must be halfspace or rigid, got glue" in text + r.stdout,
+          (text + r.stdout)[-300:])
+
+check.finish()
