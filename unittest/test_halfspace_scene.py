@@ -21,6 +21,12 @@ Physics checks, against closed forms (Johnson, Contact Mechanics, 1985):
   form at depth a/2 (measured -1.9 %; full-depth SPH, 80 layers, -1.7 %), and the heat that
   went into the half-space within 5 % of the closed form's share below 8 a (measured 0.2823
   against 0.2775); the control, an insulated bottom, is more than 10 % too hot (+17.7 %).
+- the friction-rough scene's quick variant (examples/friction-rough -var base halfspace: the
+  substrate's base on the elastic, conducting half-space, 0.6 um at 20 m/s and 100 MPa):
+  mu > 0 by more than 3 standard errors, the energy budget to 1 % of the drive work with the
+  half-space's elastic energy and heat in it (measured 2.7e-4), and the heat account (the
+  temperatures plus the half-space's heat against the sources) to 1 % (measured 2.8e-6; it
+  was -3.8e-3 before the half-space's heat was counted).
 Bad input: in.layer -var base glue ends with a non-zero status and a line naming it.
 """
 import os
@@ -28,7 +34,7 @@ import sys
 import tempfile
 
 from scene_run import Checks, run_input
-from tribo_sph import halfspace, hertz
+from tribo_sph import halfspace, hertz, rough, rough_scene
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 LAYER = os.path.join(HERE, "..", "examples", "halfspace", "in.layer")
@@ -100,6 +106,24 @@ res = heat("insulated")
 if res:
     check("control, an insulated bottom: the face more than 10 % too hot", res["ratio"] > 1.1,
           f"{res['ratio']:.4f}")
+
+ROUGH = os.path.join(HERE, "..", "examples", "friction-rough", "in.friction-rough")
+with tempfile.TemporaryDirectory() as out:
+    data = os.path.join(out, "quick.data")
+    rc = rough.main([data, "--a", "0.5", "--nx", "32", "--ny", "4", "--ridged", "--rms", "0.4",
+                     "--sub-layers", "6", "--slider-layers", "6", "--seed", "1"])
+    r = run_input(lmp, plugindir, potentials, ROUGH, out,
+                  ["-var", "data", data, "-var", "slide", "0.6", "-var", "V", "20", "-var",
+                   "nout", "50", "-var", "base", "halfspace"], nprocs=2)
+    check("rough on the half-space: the run ends", rc == 0 and r.returncode == 0, r.stderr[-1000:])
+    if r.returncode == 0:
+        res = rough_scene.summary(out)
+        check("rough on the half-space: mu > 0 by more than 3 standard errors",
+              res["mu"] > 3.0 * res["mu_se"], f"mu {res['mu']:.4f} +- {res['mu_se']:.4f}")
+        check("rough on the half-space: the energy budget to 1 % of the drive work",
+              abs(res["budget"]) < 0.01, f"{res['budget']:.3g}")
+        check("rough on the half-space: the heat account to 1 %", abs(res["heat_check"]) < 0.01,
+              f"{res['heat_check']:.3g}")
 
 with tempfile.TemporaryDirectory() as out:
     r = run_input(lmp, plugindir, potentials, LAYER, out, ["-var", "base", "glue"])
