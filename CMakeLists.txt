@@ -85,18 +85,21 @@ if(TRIBO_SPH_OPENMP)
   list(APPEND TRIBO_SPH_SOURCES ${_omp_sources})
 endif()
 
-# fix tribo/halfspace transforms its grid with FFTW3 (Debian: libfftw3-dev); without it the
-# fix is not built and the plugin registers the other styles
-find_path(FFTW3_INCLUDE_DIR fftw3.h)
+# fix tribo/halfspace transforms its grid with FFTW3's MPI interface, distributed over the
+# ranks (Debian: libfftw3-dev libfftw3-mpi-dev); without it, or without MPI, the fix is not
+# built and the plugin registers the other styles
+find_path(FFTW3_INCLUDE_DIR fftw3-mpi.h)
 find_library(FFTW3_LIBRARY fftw3)
-if(FFTW3_INCLUDE_DIR AND FFTW3_LIBRARY)
+find_library(FFTW3_MPI_LIBRARY fftw3_mpi)
+if(BUILD_MPI AND FFTW3_INCLUDE_DIR AND FFTW3_LIBRARY AND FFTW3_MPI_LIBRARY)
   set(TRIBO_SPH_FFTW ON)
-  message(STATUS "TRIBO-SPH: FFTW3 found (${FFTW3_LIBRARY}): fix tribo/halfspace is built")
+  message(STATUS "TRIBO-SPH: FFTW3 with MPI found (${FFTW3_MPI_LIBRARY}): fix tribo/halfspace is built")
 else()
   set(TRIBO_SPH_FFTW OFF)
   list(REMOVE_ITEM TRIBO_SPH_SOURCES ${CMAKE_SOURCE_DIR}/src/TRIBO-SPH/fix_tribo_halfspace.cpp)
-  message(WARNING "TRIBO-SPH: FFTW3 (fftw3.h, libfftw3) not found: fix tribo/halfspace is not "
-                  "built. Install it (Debian: libfftw3-dev) for that style")
+  message(WARNING "TRIBO-SPH: FFTW3's MPI interface (fftw3-mpi.h, libfftw3_mpi) or MPI not "
+                  "found: fix tribo/halfspace is not built. Install it (Debian: libfftw3-dev "
+                  "libfftw3-mpi-dev) for that style")
 endif()
 
 include(CheckCXXCompilerFlag)
@@ -179,7 +182,7 @@ function(add_tribosph_plugin target outname)
   target_link_libraries(${target} PRIVATE lammps_headers)
   if(TRIBO_SPH_FFTW)
     target_include_directories(${target} PRIVATE ${FFTW3_INCLUDE_DIR})
-    target_link_libraries(${target} PRIVATE ${FFTW3_LIBRARY})
+    target_link_libraries(${target} PRIVATE ${FFTW3_MPI_LIBRARY} ${FFTW3_LIBRARY})
     target_compile_definitions(${target} PRIVATE TRIBO_SPH_FFTW)
   endif()
   target_compile_options(${target} PRIVATE -Wall -Wextra ${TRIBO_SPH_SIMD_FLAGS})

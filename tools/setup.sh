@@ -9,7 +9,7 @@ top=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
 pkgs=(build-essential cmake ninja-build xz-utils ca-certificates
       libopenmpi-dev openmpi-bin libeigen3-dev libgtest-dev libyaml-cpp-dev
-      liblapack-dev libblas-dev libfftw3-dev libpng-dev libjpeg-dev zlib1g-dev
+      liblapack-dev libblas-dev libfftw3-dev libfftw3-mpi-dev libpng-dev libjpeg-dev zlib1g-dev
       python3 python3-numpy python3-scipy python3-matplotlib
       python3-sphinx python3-myst-parser libjs-mathjax chromium)
 missing=()

@@ -134,7 +134,7 @@ add_tribo_test(test_second_law RANKS 1 2 SOURCES test_second_law.cpp)
 add_tribo_test(test_pair_tribo_contact RANKS 1 2 4 8 SOURCES test_pair_tribo_contact.cpp)
 add_tribo_test(test_fix_tribo_source RANKS 1 2 SOURCES test_fix_tribo_source.cpp)
 if(TRIBO_SPH_FFTW)
-  add_tribo_test(test_fix_tribo_halfspace RANKS 1 2 SOURCES test_fix_tribo_halfspace.cpp)
+  add_tribo_test(test_fix_tribo_halfspace RANKS 1 2 3 8 SOURCES test_fix_tribo_halfspace.cpp)
 endif()
 add_tribo_test(test_correction RANKS 1 2 SOURCES test_correction.cpp)
 add_tribo_test(test_defects RANKS 1 2 SOURCES test_defects.cpp

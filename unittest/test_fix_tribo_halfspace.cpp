@@ -443,6 +443,36 @@ TEST_F(TriboHalfspace, ConductionContinuesAcrossARestart)
   EXPECT_NEAR(fix("hs")->compute_vector(6), q_ref, 1e-12 * q_ref);
   EXPECT_NEAR(sum_atoms([&](int a) { return lmp->atom->temperature[a]; }), t_ref, 1e-12 * t_ref);
   close();
+  // a file written on several ranks, read on one: the columns are stored in the modes'
+  // order, not by the ranks' slabs
+  int me = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  if (nprocs() > 1 && me == 0) {
+    std::vector<std::string> args = {"tribotest", "-log", "none", "-nocite", "-screen", "none"};
+    std::vector<char *> argv;
+    for (auto &arg : args) argv.push_back(&arg[0]);
+    auto *one = new LAMMPS_NS::LAMMPS((int) argv.size(), argv.data(), MPI_COMM_SELF);
+    for (const std::string &line :
+         {"plugin load " + plugin_file(), std::string("read_restart halfspace_heat.restart"),
+          std::string("pair_style tribo/sph mechanics no"),
+          std::string("pair_coeff 1 1 7.86 1.075e8 5.25e7"),
+          std::string("fix hub all tribo/sph move no state no"),
+          std::string("fix heat all tribo/heat Fe-const.thermal"),
+          std::string("region face block INF INF INF INF -0.1 0.1 units lattice"),
+          std::string("group face region face"),
+          std::string("region last block INF INF INF INF 2.9 3.1 units lattice"),
+          std::string("group last region last"),
+          std::string("fix src face tribo/source 2e4 $(0.855^2) band 1e6 x"), hs,
+          std::string("timestep 0.002"), std::string("thermo 0"), std::string("run 200 post no")})
+      one->input->one(line);
+    const double q_one = one->modify->get_fix_by_id("hs")->compute_vector(6);
+    double t_one = 0.0;
+    for (int a = 0; a < one->atom->nlocal; a++) t_one += one->atom->temperature[a];
+    EXPECT_NEAR(q_one, q_ref, 1e-10 * q_ref);
+    EXPECT_NEAR(t_one, t_ref, 1e-12 * t_ref);
+    delete one;
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
   open();
   // the settings must be those it was written with
   cmds({"read_restart halfspace_heat.restart", "pair_style tribo/sph mechanics no",

@@ -7,7 +7,9 @@
    their force from their displacements, in Fourier space (the FFT method of Stanley and Kato
    1997; the coupling of a particle layer to a half-space of Campana and Muser 2006):
      E = 1/2 (A_c / N) sum_q u(q)^H K(q) u(q),   F_n = -dE/du_n,
-   A_c the area of a grid cell, K(q) in tribo_sph_halfspace.h.
+   A_c the area of a grid cell, K(q) in tribo_sph_halfspace.h.  The transforms are FFTW-MPI's,
+   over slabs of rows of x, as LAMMPS distributes its own FFTs over the ranks: each rank sends
+   its atoms' values to the owners of their cells' rows and gets their forces back.
 ------------------------------------------------------------------------- */
 
 #include "fix_tribo_halfspace.h"
@@ -21,7 +23,7 @@
 #include "memory.h"
 #include "update.h"
 
-#include <fftw3.h>
+#include <fftw3-mpi.h>
 
 #include <cmath>
 #include <cstring>
@@ -46,10 +48,19 @@ static constexpr double HEAT_GROWTH = 1.25;
 FixTriboHalfspace::FixTriboHalfspace(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), nx(0), ny(0), youngs(0.0), poisson(0.0), shear(0.0), depth(-1.0),
     tdamp(0.0), heat_on(0), hkappa(0.0), hrho(0.0), hcp(0.0), htemp(0.0), heat_power(0.0),
-    plan_heat_forward(nullptr), plan_heat_backward(nullptr), cell{0.0, 0.0}, gridlo{0.0, 0.0}, origin{0.0, 0.0}, energy(0.0), fsum_local{0.0, 0.0, 0.0},
+    cell{0.0, 0.0}, gridlo{0.0, 0.0}, origin{0.0, 0.0}, energy(0.0), fsum_local{0.0, 0.0, 0.0},
     umean(0.0), ianchor(-1), nmax(0), ilevel_respa(-1), fhs(nullptr),
-    plan_forward(nullptr), plan_backward(nullptr), hub(nullptr)
+    nrows(0), first_row(0), mreal(nullptr), treal(nullptr), hreal(nullptr), mspec(nullptr),
+    tspec(nullptr), hspec(nullptr),
+    plan_forward(nullptr), plan_backward(nullptr), plan_heat_forward(nullptr),
+    plan_heat_backward(nullptr), hub(nullptr)
 {
+  // once per process (FFTW-MPI's planner state), before any plan
+  static bool fftw_mpi_ready = false;
+  if (!fftw_mpi_ready) {
+    fftw_mpi_init();
+    fftw_mpi_ready = true;
+  }
   if (narg < 7) utils::missing_cmd_args(FLERR, "fix tribo/halfspace", error);
   nx = utils::inumeric(FLERR, arg[3], false, lmp);
   ny = utils::inumeric(FLERR, arg[4], false, lmp);
@@ -243,15 +254,30 @@ void FixTriboHalfspace::check_grid()
                       "{} atoms); give the counts of the group's atoms along x and y",
                id, group->names[igroup], nx, ny, empty, crowded, group->count(igroup));
 
-  // the stiffness of every mode of the half spectrum (r2c: the last index runs to ny/2)
+  // this rank's rows of the transforms, and every row's owner
   const int nyc = ny / 2 + 1;
-  kq.assign(ncomplex(), TriboSPH::HalfSpaceStiffness());
+  const ptrdiff_t dims[2] = {nx, nyc};
+  ptrdiff_t n0 = 0, start0 = 0;
+  fftw_mpi_local_size_many(2, dims, 1, FFTW_MPI_DEFAULT_BLOCK, world, &n0, &start0);
+  nrows = n0;
+  first_row = start0;
+  std::vector<long> firsts(comm->nprocs), counts(comm->nprocs);
+  const long mine[2] = {first_row, nrows};
+  std::vector<long> all(2 * comm->nprocs);
+  MPI_Allgather(mine, 2, MPI_LONG, all.data(), 2, MPI_LONG, world);
+  row_owner.assign(nx, -1);
+  for (int r = 0; r < comm->nprocs; r++)
+    for (long ix = all[2 * r]; ix < all[2 * r] + all[2 * r + 1]; ix++) row_owner[ix] = r;
+
+  // the stiffness of this rank's modes of the half spectrum (r2c: the last index runs to
+  // ny/2)
+  kq.assign(nlocal_modes(), TriboSPH::HalfSpaceStiffness());
   const double mean_depth = depth > 0.0 ? depth : MAX(len[0], len[1]);
-  for (int ix = 0; ix < nx; ix++) {
-    const int kx = ix <= nx / 2 ? ix : ix - nx;
+  for (long ix = first_row; ix < first_row + nrows; ix++) {
+    const long kx = ix <= nx / 2 ? ix : ix - nx;
     for (int iy = 0; iy < nyc; iy++) {
       const double qx = MY_2PI * kx / len[0], qy = MY_2PI * iy / len[1];
-      kq[ix * nyc + iy] = (kx == 0 && iy == 0)
+      kq[(ix - first_row) * nyc + iy] = (kx == 0 && iy == 0)
           ? TriboSPH::halfspace_mean_stiffness(shear, poisson, mean_depth)
           : TriboSPH::halfspace_stiffness(shear, poisson, qx, qy, nx % 2 == 0 && ix == nx / 2,
                                           ny % 2 == 0 && iy == ny / 2);
@@ -261,9 +287,16 @@ void FixTriboHalfspace::check_grid()
     const double spacing = sqrt(cell[0] * cell[1]);
     column = TriboSPH::heat_column(hkappa, hrho * hcp, 0.5 * spacing, HEAT_FIRST * spacing,
                                    HEAT_GROWTH, HEAT_VOLUMES);
-    // a column restored from a restart file stays; a new one starts at the far field
-    const size_t ncol = (size_t) 2 * HEAT_VOLUMES * ncomplex();
-    if (tcol.size() != ncol) tcol.assign(ncol, 0.0);
+    // columns read from a restart file (all modes, in order) give this rank its own; those
+    // of an earlier run stay; new ones start at the far field
+    const size_t per_mode = (size_t) 2 * HEAT_VOLUMES;
+    if (!tcol_file.empty()) {
+      const auto begin = tcol_file.begin() + (ptrdiff_t) (first_row * nyc * per_mode);
+      tcol.assign(begin, begin + (ptrdiff_t) (nlocal_modes() * per_mode));
+      tcol_file.clear();
+    } else if (tcol.size() != nlocal_modes() * per_mode) {
+      tcol.assign(nlocal_modes() * per_mode, 0.0);
+    }
   }
 }
 
@@ -282,30 +315,38 @@ int FixTriboHalfspace::cell_of(const double *anchor) const
 }
 
 /* ----------------------------------------------------------------------
-   FFTW plans of the nfields real grids, made with FFTW_ESTIMATE so that every rank and every
-   run uses the same algorithm (and so the same rounding)
+   FFTW-MPI plans over the slabs: the nfields displacement (and velocity) fields forward, the
+   three traction fields back, and the temperatures both ways; FFTW_ESTIMATE, so that every
+   run on the same ranks uses the same algorithm (and so the same rounding)
 ------------------------------------------------------------------------- */
 
 void FixTriboHalfspace::make_plans()
 {
   destroy_plans();
-  const int nreal = nx * ny;
-  const int nc = ncomplex();
+  const ptrdiff_t n[2] = {nx, ny};
+  const ptrdiff_t dims[2] = {nx, ny / 2 + 1};
+  auto slabs = [&](int howmany, double *&real, void *&spec) {
+    ptrdiff_t n0, start0;
+    const ptrdiff_t alloc =
+        fftw_mpi_local_size_many(2, dims, howmany, FFTW_MPI_DEFAULT_BLOCK, world, &n0, &start0);
+    real = fftw_alloc_real(2 * MAX(alloc, (ptrdiff_t) 1));
+    spec = fftw_alloc_complex(MAX(alloc, (ptrdiff_t) 1));
+  };
   const int nf = nfields();
-  grid.assign((size_t) nf * nreal + (size_t) 2 * nf * nc, 0.0);
-  double *real = grid.data();
-  auto *spec = reinterpret_cast<fftw_complex *>(grid.data() + (size_t) nf * nreal);
-  const int n[2] = {nx, ny};
-  plan_forward = fftw_plan_many_dft_r2c(2, n, nf, real, nullptr, 1, nreal, spec, nullptr, 1, nc,
-                                        FFTW_ESTIMATE);
-  // back: the three components of the traction
-  plan_backward = fftw_plan_many_dft_c2r(2, n, 3, spec, nullptr, 1, nc, real, nullptr, 1, nreal,
-                                         FFTW_ESTIMATE);
+  slabs(nf, mreal, mspec);
+  slabs(3, treal, tspec);
+  plan_forward = fftw_mpi_plan_many_dft_r2c(2, n, nf, FFTW_MPI_DEFAULT_BLOCK,
+                                            FFTW_MPI_DEFAULT_BLOCK, mreal,
+                                            (fftw_complex *) mspec, world, FFTW_ESTIMATE);
+  plan_backward = fftw_mpi_plan_many_dft_c2r(2, n, 3, FFTW_MPI_DEFAULT_BLOCK,
+                                             FFTW_MPI_DEFAULT_BLOCK, (fftw_complex *) tspec,
+                                             treal, world, FFTW_ESTIMATE);
   if (heat_on) {
-    hgrid.assign((size_t) nreal + (size_t) 2 * nc, 0.0);
-    auto *hspec = reinterpret_cast<fftw_complex *>(hgrid.data() + nreal);
-    plan_heat_forward = fftw_plan_dft_r2c_2d(nx, ny, hgrid.data(), hspec, FFTW_ESTIMATE);
-    plan_heat_backward = fftw_plan_dft_c2r_2d(nx, ny, hspec, hgrid.data(), FFTW_ESTIMATE);
+    slabs(1, hreal, hspec);
+    plan_heat_forward = fftw_mpi_plan_dft_r2c_2d(nx, ny, hreal, (fftw_complex *) hspec, world,
+                                                 FFTW_ESTIMATE);
+    plan_heat_backward = fftw_mpi_plan_dft_c2r_2d(nx, ny, (fftw_complex *) hspec, hreal, world,
+                                                  FFTW_ESTIMATE);
   }
   if (!plan_forward || !plan_backward || (heat_on && (!plan_heat_forward || !plan_heat_backward)))
     error->one(FLERR, "Fix tribo/halfspace {}: FFTW made no plan for the {} x {} grid", id, nx, ny);
@@ -313,11 +354,103 @@ void FixTriboHalfspace::make_plans()
 
 void FixTriboHalfspace::destroy_plans()
 {
-  if (plan_forward) fftw_destroy_plan((fftw_plan) plan_forward);
-  if (plan_backward) fftw_destroy_plan((fftw_plan) plan_backward);
-  if (plan_heat_forward) fftw_destroy_plan((fftw_plan) plan_heat_forward);
-  if (plan_heat_backward) fftw_destroy_plan((fftw_plan) plan_heat_backward);
+  for (void *p : {plan_forward, plan_backward, plan_heat_forward, plan_heat_backward})
+    if (p) fftw_destroy_plan((fftw_plan) p);
   plan_forward = plan_backward = plan_heat_forward = plan_heat_backward = nullptr;
+  for (double *r : {mreal, treal, hreal})
+    if (r) fftw_free(r);
+  for (void *c : {mspec, tspec, hspec})
+    if (c) fftw_free(c);
+  mreal = treal = hreal = nullptr;
+  mspec = tspec = hspec = nullptr;
+}
+
+/* ----------------------------------------------------------------------
+   which rank's slab each of this rank's atoms of the group goes to (atoms migrate: once per
+   step), and the cells the owners receive, in the order of the exchange
+------------------------------------------------------------------------- */
+
+void FixTriboHalfspace::route()
+{
+  const int nprocs = comm->nprocs;
+  const int *mask = atom->mask;
+  double **anchor = atom->darray[ianchor];
+  std::vector<int> dest, cells;
+  sendcounts.assign(nprocs, 0);
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const int n = cell_of(anchor[i]);
+    dest.push_back(row_owner[n / ny]);
+    cells.push_back(n);
+    sendcounts[dest.back()]++;
+  }
+  senddispls.assign(nprocs, 0);
+  for (int r = 1; r < nprocs; r++) senddispls[r] = senddispls[r - 1] + sendcounts[r - 1];
+  // the atoms in the order of their destinations
+  send_atoms.assign(dest.size(), 0);
+  std::vector<int> sendcells(dest.size()), next(senddispls);
+  int k = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const int slot = next[dest[k]]++;
+    send_atoms[slot] = i;
+    sendcells[slot] = cells[k++];
+  }
+  recvcounts.assign(nprocs, 0);
+  MPI_Alltoall(sendcounts.data(), 1, MPI_INT, recvcounts.data(), 1, MPI_INT, world);
+  recvdispls.assign(nprocs, 0);
+  for (int r = 1; r < nprocs; r++) recvdispls[r] = recvdispls[r - 1] + recvcounts[r - 1];
+  recv_cells.assign(recvdispls[nprocs - 1] + recvcounts[nprocs - 1], 0);
+  MPI_Alltoallv(sendcells.data(), sendcounts.data(), senddispls.data(), MPI_INT,
+                recv_cells.data(), recvcounts.data(), recvdispls.data(), MPI_INT, world);
+}
+
+/* ----------------------------------------------------------------------
+   nval values per atom, in the order of send_atoms, to the slabs of their cells' owners
+   (field f of cell n at the padded row-major place of (ix, iy), howmany fields per point);
+   and back: nval fields of the slab at the cells received, to the atoms that sent them
+------------------------------------------------------------------------- */
+
+void FixTriboHalfspace::to_slabs(int nval, const double *values, double *slab, int howmany)
+{
+  const int nprocs = comm->nprocs;
+  std::vector<int> sc(nprocs), sd(nprocs), rc(nprocs), rd(nprocs);
+  for (int r = 0; r < nprocs; r++) {
+    sc[r] = nval * sendcounts[r];
+    sd[r] = nval * senddispls[r];
+    rc[r] = nval * recvcounts[r];
+    rd[r] = nval * recvdispls[r];
+  }
+  recvbuf.resize((size_t) nval * recv_cells.size());
+  MPI_Alltoallv(values, sc.data(), sd.data(), MPI_DOUBLE, recvbuf.data(), rc.data(), rd.data(),
+                MPI_DOUBLE, world);
+  const long nyr = 2 * (ny / 2 + 1);
+  for (size_t k = 0; k < recv_cells.size(); k++) {
+    const int n = recv_cells[k];
+    const long place = ((n / ny - first_row) * nyr + n % ny) * howmany;
+    for (int f = 0; f < nval; f++) slab[place + f] = recvbuf[k * nval + f];
+  }
+}
+
+void FixTriboHalfspace::from_slabs(int nval, const double *slab, int howmany, double *values)
+{
+  const int nprocs = comm->nprocs;
+  std::vector<int> sc(nprocs), sd(nprocs), rc(nprocs), rd(nprocs);
+  for (int r = 0; r < nprocs; r++) {
+    sc[r] = nval * recvcounts[r];
+    sd[r] = nval * recvdispls[r];
+    rc[r] = nval * sendcounts[r];
+    rd[r] = nval * senddispls[r];
+  }
+  const long nyr = 2 * (ny / 2 + 1);
+  recvbuf.resize((size_t) nval * recv_cells.size());
+  for (size_t k = 0; k < recv_cells.size(); k++) {
+    const int n = recv_cells[k];
+    const long place = ((n / ny - first_row) * nyr + n % ny) * howmany;
+    for (int f = 0; f < nval; f++) recvbuf[k * nval + f] = slab[place + f];
+  }
+  MPI_Alltoallv(recvbuf.data(), sc.data(), sd.data(), MPI_DOUBLE, values, rc.data(), rd.data(),
+                MPI_DOUBLE, world);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -357,8 +490,8 @@ void FixTriboHalfspace::min_post_force(int /*vflag*/)
 }
 
 /* ----------------------------------------------------------------------
-   every rank holds the whole grid (a sum over ranks of their atoms' displacements), and
-   transforms it; each applies the forces on its own atoms
+   the atoms' displacements (and velocities) to the slabs, the traction of every local mode,
+   and the forces back to the atoms; the energy and the damping's power summed over the ranks
 ------------------------------------------------------------------------- */
 
 void FixTriboHalfspace::compute_forces()
@@ -371,75 +504,77 @@ void FixTriboHalfspace::compute_forces()
   }
   // no damping in a minimisation: its energy must be the gradient's
   const bool damped = tdamp > 0.0 && update->whichflag != 2;
-  const int nreal = nx * ny;
-  const int nc = ncomplex();
   const int nf = nfields();
-  double *real = grid.data();
-  auto *spec = reinterpret_cast<double(*)[2]>(grid.data() + (size_t) nf * nreal);
   double **x = atom->x;
   double **v = atom->v;
   double **f = atom->f;
-  const int *mask = atom->mask;
   const imageint *image = atom->image;
   double **anchor = atom->darray[ianchor];
-  const int nlocal = atom->nlocal;
 
-  std::fill(real, real + (size_t) nf * nreal, 0.0);
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    const int n = cell_of(anchor[i]);
+  route();
+  const size_t nsend = send_atoms.size();
+  sendbuf.resize(nsend * nf);
+  for (size_t k = 0; k < nsend; k++) {
+    const int i = send_atoms[k];
     double xu[3];
     domain->unmap(x[i], image[i], xu);
-    for (int k = 0; k < 3; k++) real[(size_t) k * nreal + n] = xu[k] - anchor[i][k];
+    for (int c = 0; c < 3; c++) sendbuf[k * nf + c] = xu[c] - anchor[i][c];
     if (nf == 6)
-      for (int k = 0; k < 3; k++) real[(size_t) (3 + k) * nreal + n] = damped ? v[i][k] : 0.0;
+      for (int c = 0; c < 3; c++) sendbuf[k * nf + 3 + c] = damped ? v[i][c] : 0.0;
   }
-  MPI_Allreduce(MPI_IN_PLACE, real, nf * nreal, MPI_DOUBLE, MPI_SUM, world);
+  to_slabs(nf, sendbuf.data(), mreal, nf);
   fftw_execute((fftw_plan) plan_forward);
-  umean = spec[(size_t) 2 * nc][0] / nreal;
 
   // the traction of each mode, the elastic energy and the damping's dissipation (Parseval:
   // the half spectrum counts its inner columns twice)
   const int nyc = ny / 2 + 1;
+  const double nreal = (double) nx * ny;
   const double scale = cell[0] * cell[1] / nreal;    // A_c / N: force per traction per mode
-  double energy2 = 0.0, dissipation = 0.0;
-  for (int m = 0; m < nc; m++) {
-    const int iy = m % nyc;
+  auto *spec = reinterpret_cast<double(*)[2]>(mspec);
+  auto *tr = reinterpret_cast<double(*)[2]>(tspec);
+  double sums[3] = {0.0, 0.0, 0.0};    // energy x 2 / scale, dissipation, mean u_z x N
+  const long nm = nlocal_modes();
+  for (long m = 0; m < nm; m++) {
+    const int iy = (int) (m % nyc);
     const double w = (iy == 0 || (ny % 2 == 0 && iy == ny / 2)) ? 1.0 : 2.0;
     double u[3][2], t[3][2];
     for (int k = 0; k < 3; k++)
-      for (int c = 0; c < 2; c++) u[k][c] = spec[(size_t) k * nc + m][c];
+      for (int c = 0; c < 2; c++) u[k][c] = spec[m * nf + k][c];
+    if (first_row == 0 && m == 0) sums[2] = u[2][0];
     TriboSPH::halfspace_traction(kq[m], u, t);
-    for (int k = 0; k < 3; k++) energy2 += w * (u[k][0] * t[k][0] + u[k][1] * t[k][1]);
+    for (int k = 0; k < 3; k++) sums[0] += w * (u[k][0] * t[k][0] + u[k][1] * t[k][1]);
     if (nf == 6) {
       double ud[3][2], td[3][2];
       for (int k = 0; k < 3; k++)
-        for (int c = 0; c < 2; c++) ud[k][c] = spec[(size_t) (3 + k) * nc + m][c];
+        for (int c = 0; c < 2; c++) ud[k][c] = spec[m * nf + 3 + k][c];
       TriboSPH::halfspace_traction(kq[m], ud, td);
       for (int k = 0; k < 3; k++) {
-        dissipation += w * (ud[k][0] * td[k][0] + ud[k][1] * td[k][1]);
+        sums[1] += w * (ud[k][0] * td[k][0] + ud[k][1] * td[k][1]);
         for (int c = 0; c < 2; c++) t[k][c] += tdamp * td[k][c];
       }
     }
     for (int k = 0; k < 3; k++)
-      for (int c = 0; c < 2; c++) spec[(size_t) k * nc + m][c] = -scale * t[k][c];
+      for (int c = 0; c < 2; c++) tr[m * 3 + k][c] = -scale * t[k][c];
   }
   fftw_execute((fftw_plan) plan_backward);
+  MPI_Allreduce(MPI_IN_PLACE, sums, 3, MPI_DOUBLE, MPI_SUM, world);
+  energy = 0.5 * scale * sums[0];
+  umean = sums[2] / nreal;
+  const double power_dissipated = tdamp * scale * sums[1];
 
-  energy = 0.5 * scale * energy2;
-  const double power_dissipated = tdamp * scale * dissipation;
+  std::vector<double> force(nsend * 3);
+  from_slabs(3, treal, 3, force.data());
+  const int *mask = atom->mask;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (!(mask[i] & groupbit)) fhs[i][0] = fhs[i][1] = fhs[i][2] = fhs[i][3] = 0.0;
   fsum_local[0] = fsum_local[1] = fsum_local[2] = 0.0;
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) {
-      fhs[i][0] = fhs[i][1] = fhs[i][2] = fhs[i][3] = 0.0;
-      continue;
-    }
-    const int n = cell_of(anchor[i]);
+  for (size_t k = 0; k < nsend; k++) {
+    const int i = send_atoms[k];
     fhs[i][3] = 0.0;
-    for (int k = 0; k < 3; k++) {
-      fhs[i][k] = real[(size_t) k * nreal + n];
-      f[i][k] += fhs[i][k];
-      fsum_local[k] += fhs[i][k];
+    for (int c = 0; c < 3; c++) {
+      fhs[i][c] = force[k * 3 + c];
+      f[i][c] += fhs[i][c];
+      fsum_local[c] += fhs[i][c];
     }
   }
   if (update->whichflag != 2) damp_work.add(power_dissipated, update->dt, update->setupflag != 0);
@@ -447,58 +582,57 @@ void FixTriboHalfspace::compute_forces()
 
 /* ----------------------------------------------------------------------
    heat into the half-space: the surface temperatures (the group's atoms, above the far
-   field) by FFT, one backward-Euler step of every mode's column (none at the setup, whose
-   flux is that of the columns as they are), and each atom's share of the flux back; the
-   heat leaves the atoms through the hub's external heat power
+   field) to the slabs, one backward-Euler step of every local mode's column (none at the
+   setup, whose flux is that of the columns as they are), and each atom's share of the flux
+   back; the heat leaves the atoms through the hub's external heat power.  The atoms are
+   routed as for the forces of this step
 ------------------------------------------------------------------------- */
 
 void FixTriboHalfspace::conduct()
 {
-  const int nreal = nx * ny;
-  const int nc = ncomplex();
   const int nyc = ny / 2 + 1;
-  double *real = hgrid.data();
-  auto *spec = reinterpret_cast<double(*)[2]>(hgrid.data() + nreal);
-  const int *mask = atom->mask;
-  double **anchor = atom->darray[ianchor];
+  const double nreal = (double) nx * ny;
   const double *temp = atom->temperature;
-  const int nlocal = atom->nlocal;
-
-  std::fill(real, real + nreal, 0.0);
-  for (int i = 0; i < nlocal; i++)
-    if (mask[i] & groupbit) real[cell_of(anchor[i])] = temp[i] - htemp;
-  MPI_Allreduce(MPI_IN_PLACE, real, nreal, MPI_DOUBLE, MPI_SUM, world);
+  const size_t nsend = send_atoms.size();
+  sendbuf.resize(nsend);
+  for (size_t k = 0; k < nsend; k++) sendbuf[k] = temp[send_atoms[k]] - htemp;
+  to_slabs(1, sendbuf.data(), hreal, 1);
   fftw_execute((fftw_plan) plan_heat_forward);
 
+  auto *spec = reinterpret_cast<double(*)[2]>(hspec);
   const bool advance = !update->setupflag;
   const double dt = update->dt;
   auto *t = reinterpret_cast<double(*)[2]>(tcol.data());
   std::vector<double> scratch(HEAT_VOLUMES);
   const double len[2] = {cell[0] * nx, cell[1] * ny};
-  for (int m = 0; m < nc; m++) {
-    const int ix = m / nyc, iy = m % nyc;
-    const int kx = ix <= nx / 2 ? ix : ix - nx;
+  double power = 0.0;
+  const long nm = nlocal_modes();
+  for (long m = 0; m < nm; m++) {
+    const long ix = first_row + m / nyc;
+    const int iy = (int) (m % nyc);
+    const long kx = ix <= nx / 2 ? ix : ix - nx;
     const double qx = MY_2PI * kx / len[0], qy = MY_2PI * iy / len[1];
-    double *tm = &t[(size_t) m * HEAT_VOLUMES][0];
+    double(*tm)[2] = t + m * HEAT_VOLUMES;
     double flux[2];
     if (advance) {
-      TriboSPH::heat_column_step(column, qx * qx + qy * qy, dt, spec[m],
-                                 reinterpret_cast<double(*)[2]>(tm), scratch.data(), flux);
+      TriboSPH::heat_column_step(column, qx * qx + qy * qy, dt, spec[m], tm, scratch.data(), flux);
     } else {
-      for (int r = 0; r < 2; r++) flux[r] = hkappa * (spec[m][r] - tm[r]) / column.dist[0];
+      for (int r = 0; r < 2; r++) flux[r] = hkappa * (spec[m][r] - tm[0][r]) / column.dist[0];
     }
     // flux per mode back to the sites: the area of a cell over N (c2r is unnormalised)
     for (int r = 0; r < 2; r++) spec[m][r] = flux[r] * cell[0] * cell[1] / nreal;
+    if (ix == 0 && iy == 0) power = spec[m][0] * nreal;
   }
-  heat_power = spec[0][0] * nreal;
   fftw_execute((fftw_plan) plan_heat_backward);
+  MPI_Allreduce(&power, &heat_power, 1, MPI_DOUBLE, MPI_SUM, world);
 
+  std::vector<double> p(nsend);
+  from_slabs(1, hreal, 1, p.data());
   double *qext = hub->heat_power();
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    const double p = real[cell_of(anchor[i])];
-    fhs[i][3] = p;
-    qext[i] -= p;
+  for (size_t k = 0; k < nsend; k++) {
+    const int i = send_atoms[k];
+    fhs[i][3] = p[k];
+    qext[i] -= p[k];
   }
   heat_total.add(heat_power, dt, update->setupflag != 0);
 }
@@ -554,7 +688,6 @@ double FixTriboHalfspace::spring_frequency_local() const
 
 void FixTriboHalfspace::write_restart(FILE *fp)
 {
-  if (comm->me != 0) return;
   std::vector<double> list(RESTART_HEAD, 0.0);
   list[0] = nx;
   list[1] = ny;
@@ -566,7 +699,18 @@ void FixTriboHalfspace::write_restart(FILE *fp)
   list[9] = hrho * hcp;
   list[10] = htemp;
   heat_total.pack(&list[11]);
-  if (heat_on) list.insert(list.end(), tcol.begin(), tcol.end());
+  if (heat_on) {
+    // every rank's columns, in the order of their modes (the ranks' rows ascend with rank)
+    const int mine = (int) tcol.size();
+    std::vector<int> counts(comm->nprocs), displs(comm->nprocs, 0);
+    MPI_Gather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
+    for (int r = 1; r < comm->nprocs; r++) displs[r] = displs[r - 1] + counts[r - 1];
+    std::vector<double> all(comm->me == 0 ? displs.back() + counts.back() : 0);
+    MPI_Gatherv(tcol.data(), mine, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
+                MPI_DOUBLE, 0, world);
+    list.insert(list.end(), all.begin(), all.end());
+  }
+  if (comm->me != 0) return;
   const int size = (int) (list.size() * sizeof(double));
   fwrite(&size, sizeof(int), 1, fp);
   fwrite(list.data(), sizeof(double), list.size(), fp);
@@ -594,8 +738,9 @@ void FixTriboHalfspace::restart(char *buf)
   damp_work.unpack(list + 4);
   heat_total.unpack(list + 11);
   if (heat_on) {
+    // all modes' columns; setup takes this rank's
     const size_t ncol = (size_t) 2 * HEAT_VOLUMES * ncomplex();
-    tcol.assign(list + RESTART_HEAD, list + RESTART_HEAD + ncol);
+    tcol_file.assign(list + RESTART_HEAD, list + RESTART_HEAD + ncol);
   }
 }
 
@@ -603,7 +748,8 @@ void FixTriboHalfspace::restart(char *buf)
 
 double FixTriboHalfspace::memory_usage()
 {
-  return (double) nmax * 4 * sizeof(double) +
-      (double) (grid.size() + hgrid.size() + tcol.size()) * sizeof(double) +
+  const double slab = (double) nlocal_modes() * 2 * (nfields() + 3 + (heat_on ? 1 : 0));
+  return (double) nmax * 4 * sizeof(double) + 2.0 * slab * sizeof(double) +
+      (double) (tcol.size() + sendbuf.size() + recvbuf.size()) * sizeof(double) +
       (double) kq.size() * sizeof(TriboSPH::HalfSpaceStiffness);
 }

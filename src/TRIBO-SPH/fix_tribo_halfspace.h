@@ -53,9 +53,8 @@ class FixTriboHalfspace : public Fix, public TriboSPH::HubClient {
   double heat_power;          // heat into the half-space in the last step (power)
   TriboSPH::RunningTotal heat_total;
   TriboSPH::HeatColumn column;
-  std::vector<double> tcol;   // the columns' temperatures below T_far: 2 nz per mode
-  std::vector<double> hgrid;  // the surface temperatures, then their half spectrum
-  void *plan_heat_forward, *plan_heat_backward;
+  std::vector<double> tcol;   // the columns' temperatures below T_far: 2 nz per local mode
+  std::vector<double> tcol_file;    // all of them, as a restart file holds them
   double cell[2];             // grid spacing (length)
   double gridlo[2];           // the box's lower corner when the grid was set up
   double origin[2];           // the grid's offset from it, from the atoms' anchors
@@ -63,17 +62,30 @@ class FixTriboHalfspace : public Fix, public TriboSPH::HubClient {
   TriboSPH::RunningTotal damp_work;
   int ianchor, nmax, ilevel_respa;
   double **fhs;               // per atom: the half-space's force (elastic and damping), heat power
-  std::vector<TriboSPH::HalfSpaceStiffness> kq;    // per mode of the half spectrum
-  std::vector<double> grid;   // 3 (6 with damping) real fields, then the half spectra
-  void *plan_forward, *plan_backward;
+  std::vector<TriboSPH::HalfSpaceStiffness> kq;    // per local mode of the half spectrum
+  // the transforms' slabs (FFTW-MPI): this rank's rows of x, and each row's owner
+  long nrows, first_row;
+  std::vector<int> row_owner;
+  // the exchange of the group's atoms' values with the owners of their cells' rows
+  std::vector<int> sendcounts, senddispls, recvcounts, recvdispls, send_atoms, recv_cells;
+  std::vector<double> sendbuf, recvbuf;
+  // padded real slabs and their half spectra: the displacements (and velocities), the
+  // traction, the temperatures; fields interleaved (FFTW-MPI's howmany layout)
+  double *mreal, *treal, *hreal;
+  void *mspec, *tspec, *hspec;
+  void *plan_forward, *plan_backward, *plan_heat_forward, *plan_heat_backward;
   FixTriboSPH *hub;
   std::string propid, anchorname;
   TriboSPH::PropertyFixes props;
 
   int nfields() const { return tdamp > 0.0 ? 6 : 3; }
   int ncomplex() const { return nx * (ny / 2 + 1); }
+  long nlocal_modes() const { return nrows * (ny / 2 + 1); }
   void make_plans();
   void destroy_plans();
+  void route();
+  void to_slabs(int nval, const double *values, double *slab, int howmany);
+  void from_slabs(int nval, const double *slab, int howmany, double *values);
   void check_grid();
   int cell_of(const double *anchor) const;
   void compute_forces();
