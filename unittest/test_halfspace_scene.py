@@ -44,11 +44,16 @@ lmp, plugindir, potentials = sys.argv[1:4]
 check = Checks()
 
 
-def layer(base):
+def scene(name, script, analyze, args, nprocs):
+    """run script with args, check that it ends, and return analyze(its output) or None"""
     with tempfile.TemporaryDirectory() as out:
-        r = run_input(lmp, plugindir, potentials, LAYER, out, ["-var", "base", base], nprocs=2)
-        check(f"layer on {base}: the run ends", r.returncode == 0, r.stderr[-1000:])
-        return halfspace.analyze(out) if r.returncode == 0 else None
+        r = run_input(lmp, plugindir, potentials, script, out, args, nprocs=nprocs)
+        check(f"{name}: the run ends", r.returncode == 0, r.stderr[-1000:])
+        return analyze(out) if r.returncode == 0 else None
+
+
+def layer(base):
+    return scene(f"layer on {base}", LAYER, halfspace.analyze, ["-var", "base", base], 2)
 
 
 res = layer("halfspace")
@@ -63,15 +68,14 @@ if ctl:
           ctl["ratio"] < 0.7, f"{ctl['ratio']:.4f}")
 
 
+def hertz_errors(out):
+    h = hertz.analyze(out)
+    return h["b_moment"] / h["b"] - 1.0, h["peak"] / h["p0"] - 1.0, h["profile_rms"]
+
+
 def hertz_run(base):
-    with tempfile.TemporaryDirectory() as out:
-        r = run_input(lmp, plugindir, potentials, HERTZ, out,
-                      ["-var", "m", "3", "-var", "hl", "2", "-var", "base", base], nprocs=2)
-        check(f"hertz on {base}: the run ends", r.returncode == 0, r.stderr[-1000:])
-        if r.returncode != 0:
-            return None
-        h = hertz.analyze(out)
-        return h["b_moment"] / h["b"] - 1.0, h["peak"] / h["p0"] - 1.0, h["profile_rms"]
+    return scene(f"hertz on {base}", HERTZ, hertz_errors,
+                 ["-var", "m", "3", "-var", "hl", "2", "-var", "base", base], 2)
 
 
 h = hertz_run("halfspace")
@@ -89,10 +93,7 @@ HEAT = os.path.join(HERE, "..", "examples", "halfspace", "in.heat")
 
 
 def heat(base):
-    with tempfile.TemporaryDirectory() as out:
-        r = run_input(lmp, plugindir, potentials, HEAT, out, ["-var", "base", base])
-        check(f"heat on {base}: the run ends", r.returncode == 0, r.stderr[-1000:])
-        return halfspace.analyze_heat(out) if r.returncode == 0 else None
+    return scene(f"heat on {base}", HEAT, halfspace.analyze_heat, ["-var", "base", base], 1)
 
 
 res = heat("halfspace")

@@ -128,12 +128,7 @@ FixTriboHalfspace::~FixTriboHalfspace()
   if (hub) hub->detach(this);
   destroy_plans();
   memory->destroy(fhs);
-  if (props.release(lmp, this)) {
-    int flag, cols;
-    const int index = atom->find_custom(anchorname.c_str(), flag, cols);
-    if (index >= 0 && flag == 1 && cols == 4)
-      for (int i = 0; i < atom->nlocal; i++) atom->darray[index][i][3] = 0.0;
-  }
+  TriboSPH::release_anchors(lmp, this, props, anchorname);
 }
 
 /* ----------------------------------------------------------------------
@@ -143,14 +138,7 @@ FixTriboHalfspace::~FixTriboHalfspace()
 
 void FixTriboHalfspace::post_constructor()
 {
-  props.ensure(lmp, "Fix tribo/halfspace", propid, {"d2_" + anchorname + " 4 ghost no"});
-  ianchor = TriboSPH::custom_index(lmp, anchorname.c_str(), 4);
-  double **anchor = atom->darray[ianchor];
-  for (int i = 0; i < atom->nlocal; i++)
-    if ((atom->mask[i] & groupbit) && anchor[i][3] == 0.0) {
-      domain->unmap(atom->x[i], atom->image[i], anchor[i]);
-      anchor[i][3] = 1.0;
-    }
+  ianchor = TriboSPH::ensure_anchors(lmp, this, props, "Fix tribo/halfspace", propid, anchorname);
 }
 
 /* ---------------------------------------------------------------------- */

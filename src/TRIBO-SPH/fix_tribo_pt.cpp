@@ -113,12 +113,7 @@ FixTriboPT::~FixTriboPT()
   memory->destroy(fspr);
   // anchors that stay defined (see PropertyFixes::release) are marked unset, so that a drive
   // defined again with this ID starts from the atoms' positions then, as a new one does
-  if (props.release(lmp, this)) {
-    int flag, cols;
-    const int index = atom->find_custom(anchorname.c_str(), flag, cols);
-    if (index >= 0 && flag == 1 && cols == 4)
-      for (int i = 0; i < atom->nlocal; i++) atom->darray[index][i][3] = 0.0;
-  }
+  TriboSPH::release_anchors(lmp, this, props, anchorname);
 }
 
 /* ----------------------------------------------------------------------
@@ -135,14 +130,7 @@ void FixTriboPT::post_constructor()
     return;
   }
   // column 4 marks an anchor as set: anchors restored from a restart file stay as they were
-  props.ensure(lmp, "Fix tribo/pt", propid, {"d2_" + anchorname + " 4 ghost no"});
-  ianchor = TriboSPH::custom_index(lmp, anchorname.c_str(), 4);
-  double **anchor = atom->darray[ianchor];
-  for (int i = 0; i < atom->nlocal; i++)
-    if ((atom->mask[i] & groupbit) && anchor[i][3] == 0.0) {
-      domain->unmap(atom->x[i], atom->image[i], anchor[i]);
-      anchor[i][3] = 1.0;
-    }
+  ianchor = TriboSPH::ensure_anchors(lmp, this, props, "Fix tribo/pt", propid, anchorname);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -279,3 +279,32 @@ double TriboSPH::spring_frequency_local(const Atom *atom, const double *ncontact
       w2 = std::max(w2, 2.0 * ncontact[i] * kmax[atom->type[i]] / atom_mass(atom, i));
   return std::sqrt(w2);
 }
+
+/* ---------------------------------------------------------------------- */
+
+int TriboSPH::ensure_anchors(LAMMPS *lmp, Fix *owner, PropertyFixes &props,
+                             const std::string &style, const std::string &propid,
+                             const std::string &name)
+{
+  props.ensure(lmp, style, propid, {"d2_" + name + " 4 ghost no"});
+  const int index = custom_index(lmp, name.c_str(), 4);
+  Atom *atom = lmp->atom;
+  double **anchor = atom->darray[index];
+  for (int i = 0; i < atom->nlocal; i++)
+    if ((atom->mask[i] & owner->groupbit) && anchor[i][3] == 0.0) {
+      lmp->domain->unmap(atom->x[i], atom->image[i], anchor[i]);
+      anchor[i][3] = 1.0;
+    }
+  return index;
+}
+
+void TriboSPH::release_anchors(LAMMPS *lmp, Fix *owner, PropertyFixes &props,
+                               const std::string &name)
+{
+  if (!props.release(lmp, owner)) return;
+  Atom *atom = lmp->atom;
+  int flag, cols;
+  const int index = atom->find_custom(name.c_str(), flag, cols);
+  if (index >= 0 && flag == 1 && cols == 4)
+    for (int i = 0; i < atom->nlocal; i++) atom->darray[index][i][3] = 0.0;
+}

@@ -108,6 +108,18 @@ namespace TriboSPH {
     std::vector<std::string> created;
   };
 
+  // Anchors of a fix (fix tribo/pt, fix tribo/halfspace): each atom's unwrapped position
+  // when the fix was defined, in a fix property/atom propid holding d2_NAME of 4 columns
+  // (x, y, z and a flag that is 1 once set), so that they migrate with the atoms and are in
+  // restart files.  ensure_anchors creates the property (see PropertyFixes::ensure) and sets
+  // the anchors of the owner's group that are unset (restored ones stay); returns the
+  // array's index.  release_anchors deletes the property as PropertyFixes::release does, or
+  // where it stays defined marks its anchors unset, so that a fix defined again with the ID
+  // starts from the atoms' positions then.
+  int ensure_anchors(LAMMPS *lmp, Fix *owner, PropertyFixes &props, const std::string &style,
+                     const std::string &propid, const std::string &name);
+  void release_anchors(LAMMPS *lmp, Fix *owner, PropertyFixes &props, const std::string &name);
+
   // The predictor-corrector of fix tribo/sph and fix tribo/heat keeps the rates of the last
   // step.  A new run stores its setup rates at setup (for run 0 and output) and again at its
   // first step, after every fix has added its setup force; a continued run, or one read
