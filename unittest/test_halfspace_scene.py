@@ -10,6 +10,8 @@ Physics checks, against closed forms (Johnson, Contact Mechanics, 1985):
   (measured 0.955: the SPH solid's own stiffness; a full-depth SPH layer of 64 spacings on a
   held base gives 0.945, bench/halfspace/run-cost.sh), and sigma_zz below the top layer
   within 10 % of p of -p (1 + q d) exp(-q d) (measured 8.2 %; the full-depth layer 4.6 %);
+- newton off gives the same top face's displacement to 1e-8 (measured 6e-13; the pairs' sums
+  in another order);
 - the control: the same layer on a held base is far stiffer (0.56: the finite layer), so
   the half-space carries the compliance of the deep bulk;
 - Hertz's line contact at m 3 on a layer of 6 spacings on the half-space: the half-width and
@@ -52,8 +54,9 @@ def scene(name, script, analyze, args, nprocs):
         return analyze(out) if r.returncode == 0 else None
 
 
-def layer(base):
-    return scene(f"layer on {base}", LAYER, halfspace.analyze, ["-var", "base", base], 2)
+def layer(base, newton="on"):
+    return scene(f"layer on {base}, newton {newton}", LAYER, halfspace.analyze,
+                 ["-var", "base", base, "-var", "newton", newton], 2)
 
 
 res = layer("halfspace")
@@ -62,6 +65,10 @@ if res:
           abs(res["ratio"] - 1.0) < 0.06, f"{res['ratio']:.4f}")
     check("layer on the half-space: sigma_zz below the top layer within 10 % of p",
           res["szz_err"] < 0.10, f"{res['szz_err']:.4f}")
+off = layer("halfspace", "off")
+if res and off:
+    check("layer on the half-space: newton off gives the same displacement to 1e-8",
+          abs(off["u_top"] / res["u_top"] - 1.0) < 1e-8, f"{off['u_top'] / res['u_top'] - 1.0:.3g}")
 ctl = layer("rigid")
 if ctl:
     check("control, the layer on a held base: stiffer than the half-space by more than 30 %",
