@@ -25,10 +25,12 @@ Physics checks, against closed forms (Johnson, Contact Mechanics, 1985):
   against 0.2775); the control, an insulated bottom, is more than 10 % too hot (+17.7 %).
 - the friction-rough scene's quick variant (examples/friction-rough -var base halfspace: the
   substrate's base on the elastic, conducting half-space, 0.6 um at 20 m/s and 100 MPa):
-  mu > 0 by more than 3 standard errors, the energy budget to 1 % of the drive work with the
-  half-space's elastic energy and heat in it (measured 2.7e-4), and the heat account (the
-  temperatures plus the half-space's heat against the sources) to 1 % (measured 2.8e-6; it
-  was -3.8e-3 before the half-space's heat was counted).
+  mu > 0 by more than 3 standard errors, and the energy budget to 1 % of the drive work with
+  the half-space's elastic energy and heat in it (measured 2.7e-4).
+Bookkeeping (plumbing, not physics): the rough scene's heat account (the temperatures plus
+the half-space's heat against the heat the sources booked) to 1 % (measured 2.8e-6; it was
+-3.8e-3 before the half-space's heat was counted): the heat that leaves the layer arrives,
+once.
 Bad input: in.layer -var base glue ends with a non-zero status and a line naming it.
 """
 import os

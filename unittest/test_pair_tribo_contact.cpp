@@ -921,8 +921,9 @@ TEST_F(ContactHistory, SurvivesARestartWrittenLongAfterARebuild)
           "pair_coeff 2 2 none"});
     cmds(neigh);
     cmds({drive, "compute p all pair tribo/contact", "run 150 post no"});
-    // the history fix is the plugin's FixNeighHistoryTribo (fix NEIGH_HISTORY/TRIBO), not
-    // LAMMPS's own class, under fix neigh/history's style name
+    // the history fix is the plugin's FixNeighHistoryTribo (fix NEIGH_HISTORY/TRIBO,
+    // src/TRIBO-SPH/fix_neigh_history_tribo.cpp), not LAMMPS's own class, under fix
+    // neigh/history's style name
     auto *history = lmp->modify->get_fix_by_id("TRIBO_CONTACT_HISTORY");
     ASSERT_NE(dynamic_cast<LAMMPS_NS::FixNeighHistory *>(history), nullptr);
     EXPECT_TRUE(typeid(*history) != typeid(LAMMPS_NS::FixNeighHistory));
