@@ -27,6 +27,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <utility>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -399,16 +400,28 @@ void FixTriboHalfspace::route()
    and back: nval fields of the slab at the cells received, to the atoms that sent them
 ------------------------------------------------------------------------- */
 
+// the exchange's counts and displacements in values, nval per atom: to the slabs (back
+// false) or from them (back true, the two sides swapped)
+static void value_counts(int nval, bool back, const std::vector<int> &sendcounts,
+                         const std::vector<int> &senddispls, const std::vector<int> &recvcounts,
+                         const std::vector<int> &recvdispls, std::vector<int> (&out)[4])
+{
+  const std::vector<int> *in[4] = {&sendcounts, &senddispls, &recvcounts, &recvdispls};
+  if (back) {
+    std::swap(in[0], in[2]);
+    std::swap(in[1], in[3]);
+  }
+  for (int k = 0; k < 4; k++) {
+    out[k].resize(in[k]->size());
+    for (size_t r = 0; r < in[k]->size(); r++) out[k][r] = nval * (*in[k])[r];
+  }
+}
+
 void FixTriboHalfspace::to_slabs(int nval, const double *values, double *slab, int howmany)
 {
-  const int nprocs = comm->nprocs;
-  std::vector<int> sc(nprocs), sd(nprocs), rc(nprocs), rd(nprocs);
-  for (int r = 0; r < nprocs; r++) {
-    sc[r] = nval * sendcounts[r];
-    sd[r] = nval * senddispls[r];
-    rc[r] = nval * recvcounts[r];
-    rd[r] = nval * recvdispls[r];
-  }
+  std::vector<int> c[4];
+  value_counts(nval, false, sendcounts, senddispls, recvcounts, recvdispls, c);
+  const auto &sc = c[0], &sd = c[1], &rc = c[2], &rd = c[3];
   recvbuf.resize((size_t) nval * recv_cells.size());
   MPI_Alltoallv(values, sc.data(), sd.data(), MPI_DOUBLE, recvbuf.data(), rc.data(), rd.data(),
                 MPI_DOUBLE, world);
@@ -422,14 +435,9 @@ void FixTriboHalfspace::to_slabs(int nval, const double *values, double *slab, i
 
 void FixTriboHalfspace::from_slabs(int nval, const double *slab, int howmany, double *values)
 {
-  const int nprocs = comm->nprocs;
-  std::vector<int> sc(nprocs), sd(nprocs), rc(nprocs), rd(nprocs);
-  for (int r = 0; r < nprocs; r++) {
-    sc[r] = nval * recvcounts[r];
-    sd[r] = nval * recvdispls[r];
-    rc[r] = nval * sendcounts[r];
-    rd[r] = nval * senddispls[r];
-  }
+  std::vector<int> c[4];
+  value_counts(nval, true, sendcounts, senddispls, recvcounts, recvdispls, c);
+  const auto &sc = c[0], &sd = c[1], &rc = c[2], &rd = c[3];
   const long nyr = 2 * (ny / 2 + 1);
   recvbuf.resize((size_t) nval * recv_cells.size());
   for (size_t k = 0; k < recv_cells.size(); k++) {
