@@ -207,9 +207,10 @@ endif()
 
 # the closed forms the checks compare with: Jaeger's moving band source, and the thermally
 # activated Prandtl-Tomlinson friction of Sang, Dube and Grant (with a Langevin reference);
-# the generator of rough faces against the spectrum and rms it was asked for
+# the generator of rough faces against the spectrum and rms it was asked for; the tools of
+# examples/halfspace/in.kappa (Westergaard, the faces, the rms gradient)
 if(EXISTS /usr/bin/python3)
-  foreach(_t test_jaeger test_thermal_pt test_rough)
+  foreach(_t test_jaeger test_thermal_pt test_rough test_kappa)
     add_test(NAME ${_t} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/${_t}.py)
     set_tests_properties(${_t} PROPERTIES TIMEOUT 300 ENVIRONMENT "${PYTHON_TEST_ENV}")
   endforeach()

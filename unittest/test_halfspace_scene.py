@@ -27,18 +27,26 @@ Physics checks, against closed forms (Johnson, Contact Mechanics, 1985):
   substrate's base on the elastic, conducting half-space, 0.6 um at 20 m/s and 100 MPa):
   mu > 0 by more than 3 standard errors, and the energy budget to 1 % of the drive work with
   the half-space's elastic energy and heat in it (measured 2.7e-4).
-Bookkeeping (plumbing, not physics): the rough scene's heat account (the temperatures plus
+- a rigid wavy face on the bare half-space (examples/halfspace/in.kappa, 256 x 2 cells, 2
+  ranks) at p / p_W = 0.05, 0.2 and 0.5: the sites of a row in contact are those inside
+  Westergaard's |x| < c, give or take the one at each edge (measured 0, +2, +2: the penalty
+  lets the edge's next site touch; with penalty 100, 0, 0, +2), and the pressure profile is
+  within 1 % of its peak (rms) (measured 0.04 %, 0.22 %, 0.05 %).
+Bookkeeping (plumbing, not physics): the wavy face carries the applied load to 1e-3 (the
+half-space's mean mode is as good as free); the rough scene's heat account (the temperatures plus
 the half-space's heat against the heat the sources booked) to 1 % (measured 2.8e-6; it was
 -3.8e-3 before the half-space's heat was counted): the heat that leaves the layer arrives,
 once.
-Bad input: in.layer -var base glue ends with a non-zero status and a line naming it.
+Bad input: in.layer -var base glue and in.kappa -var face glue end with a non-zero status
+and a line naming it.
 """
+import math
 import os
 import sys
 import tempfile
 
 from scene_run import Checks, run_input
-from tribo_sph import halfspace, hertz, rough, rough_scene
+from tribo_sph import halfspace, hertz, kappa, rough, rough_scene
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 LAYER = os.path.join(HERE, "..", "examples", "halfspace", "in.layer")
@@ -134,6 +142,44 @@ with tempfile.TemporaryDirectory() as out:
               abs(res["budget"]) < 0.01, f"{res['budget']:.3g}")
         check("rough on the half-space: the heat account to 1 %", abs(res["heat_check"]) < 0.01,
               f"{res['heat_check']:.3g}")
+
+KAPPA = os.path.join(HERE, "..", "examples", "halfspace", "in.kappa")
+
+
+def wavy_face(out):
+    data = os.path.join(out, "wavy.data")
+    if kappa.main(["wavy", data, "--n", "256", "--ny", "2"]) != 0:
+        return None
+    return ["-var", "data", data, "-var", "face", "wavy", "-var", "nx", "256", "-var", "ny", "2",
+            "-var", "amplitude", "0.05", "-var", "loads", "0.05", "0.2", "0.5"]
+
+
+with tempfile.TemporaryDirectory() as out:
+    args = wavy_face(out)
+    r = run_input(lmp, plugindir, potentials, KAPPA, out, args or [], nprocs=2)
+    check("wavy face on the half-space: the run ends", args and r.returncode == 0,
+          r.stderr[-1000:])
+    if args and r.returncode == 0:
+        head, rows = kappa.analyze_wavy(out)
+        p_w = math.pi * head["Estar"] * head["amplitude"] / (head["nx"] * head["a"])
+        for w in rows:
+            name = f"wavy face, p / p_W {w['p'] / p_w:.2f}"
+            check(f"{name}: the face carries the load to 1e-3",
+                  abs(w["force"] / w["p"] - 1.0) < 1e-3, f"{w['force'] / w['p']:.6f}")
+            check(f"{name}: the sites in contact those inside Westergaard's, to one an edge",
+                  abs(w["extra_sites"]) <= 2, f"{w['extra_sites']:+g} a row, width "
+                  f"{w['width_err']:+.2f} a")
+            check(f"{name}: the pressure profile within 1 % of the peak (rms)",
+                  w["profile_rms"] < 0.01, f"{w['profile_rms']:.4f}")
+
+with tempfile.TemporaryDirectory() as out:
+    args = wavy_face(out)
+    r = run_input(lmp, plugindir, potentials, KAPPA, out, args[:5] + ["glue"] + args[6:])
+    log = os.path.join(out, "log.lammps")
+    text = open(log).read() if os.path.isfile(log) else ""
+    check("in.kappa -var face glue: stops, naming the variable",
+          r.returncode != 0 and "face must be rough or wavy, got glue" in text + r.stdout,
+          (text + r.stdout)[-300:])
 
 with tempfile.TemporaryDirectory() as out:
     r = run_input(lmp, plugindir, potentials, LAYER, out, ["-var", "base", "glue"])
