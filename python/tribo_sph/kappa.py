@@ -41,7 +41,6 @@ from the -var options the command prints.
 """
 
 import argparse
-import glob
 import math
 import os
 import re
