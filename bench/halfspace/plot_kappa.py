@@ -20,7 +20,6 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
 from tribo_sph import kappa  # noqa: E402
-from tribo_sph.hertz import read_atoms  # noqa: E402
 
 
 def label(run):
@@ -76,13 +75,9 @@ def main(argv=None):
     ax = axes[0]
     if args.wavy:
         head, rows = kappa.analyze_wavy(args.wavy)
-        a, nx, ny, estar = head["a"], head["nx"], head["ny"], head["Estar"]
-        lam = nx * a
+        estar, lam = head["Estar"], head["nx"] * head["a"]
         for r in rows:
-            cols, data = read_atoms(os.path.join(args.wavy, f"kappa.{r['load']}.dump"))
-            x = ((data[:, cols.index("id")].astype(int) - 1) // ny) * a
-            x = np.where(x > 0.5 * lam, x - lam, x)
-            pres = -data[:, cols.index("v_fz")] / a ** 2
+            x, pres = kappa.wavy_sites(args.wavy, r["load"], head)
             pw = math.pi * estar * head["amplitude"] / lam
             c, prof = kappa.westergaard(r["p"], estar, head["amplitude"], lam)
             xs = np.linspace(-1.2 * c, 1.2 * c, 400)

@@ -49,7 +49,7 @@ import sys
 import numpy as np
 
 from . import rough
-from .hertz import NUM, read_atoms
+from .hertz import NUM, cell_mean, read_atoms
 
 USAGE = ("usage: python3 -m tribo_sph.kappa wavy|rough OUT.data [options] | "
          "analyze RUNDIR [RUNDIR ...]")
@@ -140,28 +140,30 @@ def read_header(log):
     raise ValueError(f"{log}: no 'kappa: face' line (not a log of in.kappa?)")
 
 
+def wavy_sites(rundir, load, head):
+    """The sites' x (the face's crest at x = 0, from the atoms' ids in write_face's
+    numbering) and pressures of in.kappa's dump at one load."""
+    a, ny, wavelength = head["a"], head["ny"], head["nx"] * head["a"]
+    cols, data = read_atoms(os.path.join(rundir, f"kappa.{load}.dump"))
+    x = ((data[:, cols.index("id")].astype(int) - 1) // ny) * a
+    x = np.where(x > 0.5 * wavelength, x - wavelength, x)
+    return x, -data[:, cols.index("v_fz")] / a ** 2
+
+
 def analyze_wavy(rundir):
     """Each load's contact width and pressure profile against Westergaard's: the width's
-    error in spacings and the profile's rms error over the peak pressure."""
+    error in spacings, the sites in contact beyond those inside |x| < c, and the profile's
+    rms error over the peak pressure."""
     log = os.path.join(rundir, "log.lammps")
     head, loads = read_header(log), read_loads(log)
-    a, nx, ny, estar = head["a"], head["nx"], head["ny"], head["Estar"]
-    wavelength = nx * a
+    a, ny = head["a"], head["ny"]
     out = []
     for row in loads:
-        c, profile = westergaard(row["p"], estar, head["amplitude"], wavelength)
-        cols, data = read_atoms(os.path.join(rundir, f"kappa.{row['load']}.dump"))
-        # the atoms' sites from their ids (write_face's numbering), the face's crest at x = 0
-        x = ((data[:, cols.index("id")].astype(int) - 1) // ny) * a
-        x = np.where(x > 0.5 * wavelength, x - wavelength, x)
-        pres = -data[:, cols.index("v_fz")] / a ** 2
-        order = np.argsort(x)
-        x, pres = x[order], pres[order]
+        c, profile = westergaard(row["p"], head["Estar"], head["amplitude"], head["nx"] * a)
+        x, pres = wavy_sites(rundir, row["load"], head)
         # the analytic profile's mean over each atom's cell (it has a square root edge)
-        s = (np.arange(64) + 0.5) / 64 * a - 0.5 * a
-        ref = profile(x[:, None] + s[None, :]).mean(axis=1)
-        peak = 2.0 * row["p"] / math.sqrt(row["p"] / (math.pi * estar * head["amplitude"]
-                                                     / wavelength))
+        ref = cell_mean(profile, x, a, 2, n=64)
+        peak = float(profile(np.zeros(1))[0])
         width = row["contact"] / ny * a
         # the sites of a row inside Westergaard's contact, |x| < c: what a grid can count
         sites = 2 * math.ceil(c / a - 1e-9) - 1
